@@ -1,0 +1,1 @@
+"""The LIDAR sensor model."""

@@ -1,0 +1,82 @@
+"""Bad scenario files stop with one sentence that names the file and the fix."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import ROOT, SCENE3, routes, straight_network, write_sumocfg
+from ladfn_sumo.errors import ScenarioError
+from ladfn_sumo.simulation.scenario import load_scenario
+
+
+def test_scene3_loads_with_its_ego_and_run_length():
+    scenario = load_scenario(SCENE3)
+    assert scenario.ego_id == "ego"
+    assert scenario.ego_route == ("main",)
+    assert scenario.run_length == 200.0
+    assert len(scenario.additional_files) == 1
+
+
+def test_missing_sumocfg_names_the_file(tmp_path):
+    with pytest.raises(ScenarioError, match="nope.sumocfg: scenario file not found"):
+        load_scenario(tmp_path / "nope.sumocfg")
+
+
+def test_malformed_sumocfg_names_the_file(tmp_path):
+    cfg = tmp_path / "bad.sumocfg"
+    cfg.write_text("<configuration><input><net-file value='x'/>")
+    with pytest.raises(ScenarioError, match=r"bad.sumocfg: is not well-formed XML"):
+        load_scenario(cfg)
+
+
+def test_route_without_ego_says_how_to_mark_one(tmp_path):
+    straight_network(tmp_path)
+    routes(tmp_path, '<vehicle id="v" type="car" route="r" depart="0"/>', ego=False)
+    cfg = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(cfg)
+    message = str(err.value)
+    assert str(cfg) in message and 'key="ladfn.ego" value="true"' in message
+    assert "\n" not in message
+
+
+def test_missing_network_file_is_named(tmp_path):
+    routes(tmp_path, "")
+    cfg = write_sumocfg(tmp_path, "absent.net.xml", "r.rou.xml")
+    with pytest.raises(ScenarioError, match="absent.net.xml, which does not exist"):
+        load_scenario(cfg)
+
+
+def test_network_that_would_crash_sumo_is_refused(tmp_path):
+    (tmp_path / "n.net.xml").write_text("<net><foo/></net>")
+    routes(tmp_path, "")
+    cfg = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")
+    with pytest.raises(ScenarioError, match="n.net.xml: is not a SUMO network"):
+        load_scenario(cfg)
+
+
+def test_ego_route_on_unknown_edge_is_refused(tmp_path):
+    straight_network(tmp_path)
+    routes(tmp_path, "", edges="elsewhere")
+    with pytest.raises(ScenarioError, match="r.rou.xml: the ego's route uses edge 'elsewhere'"):
+        load_scenario(write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml"))
+
+
+def test_bad_run_length_is_refused(tmp_path):
+    straight_network(tmp_path)
+    path = routes(tmp_path, "")
+    path.write_text(path.read_text().replace('value="60.0"', 'value="-3"'))
+    with pytest.raises(ScenarioError, match='ladfn.run_length="-3" must be a positive number'):
+        load_scenario(write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml"))
+
+
+def test_preview_tool_reports_bad_input_in_one_line(tmp_path):
+    done = subprocess.run([sys.executable, str(ROOT / "tools" / "preview_world.py"), str(tmp_path / "x.sumocfg")],
+                          capture_output=True, text=True)
+    assert done.returncode != 0
+    assert done.stderr.strip().count("\n") == 0 and "x.sumocfg" in done.stderr
+    assert "Traceback" not in done.stderr
