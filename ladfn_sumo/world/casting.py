@@ -8,6 +8,7 @@ ray parameter). The default is the faster one on this machine: open3d.
 
 from __future__ import annotations
 
+import os
 from typing import Protocol
 
 import numpy as np
@@ -24,7 +25,7 @@ class Open3dCaster:
         import open3d as o3d
 
         self._o3d = o3d
-        self._threads = threads
+        self._threads = threads or os.cpu_count() or 1  # explicit: open3d's own default may be capped
         self._scene = o3d.t.geometry.RaycastingScene(nthreads=threads)
         self._scene.add_triangles(
             o3d.core.Tensor(np.ascontiguousarray(vertices, dtype=np.float32)),

@@ -57,7 +57,7 @@ def _dress_ring(builder, layout, ring: LineString, keep_clear, taken, config, rn
             footprint = Polygon(corners)
             if _free(footprint, keep_clear, taken):
                 height = rng.choice([rng.uniform(6, 12), rng.uniform(12, 28)])
-                add_building(builder, layout, footprint, height, base, config.facade_rib_spacing)
+                add_building(builder, layout, footprint, height, base, config.facade_detail, rng)
                 taken.append(footprint.buffer(rng.uniform(2, 7)))
                 s += frontage
         elif roll < P_BUILDING + P_TREE:

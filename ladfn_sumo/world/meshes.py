@@ -7,6 +7,7 @@ explicit ``numpy.random.Generator`` so a world is a pure function of its seed.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import shapely
@@ -48,33 +49,71 @@ def pole(x: float, y: float, ground: float, towards: float, rng: np.random.Gener
     return trimesh.util.concatenate([mast, arm, head])
 
 
-def building(footprint: Polygon, height: float, ground: float, rib_spacing: float) -> trimesh.Trimesh:
-    """The footprint extruded to ``height``, with shallow vertical ribs (pilasters,
-    window frames) along the facades every ``rib_spacing`` metres (0: plain walls)."""
+def building(footprint: Polygon, height: float, ground: float, rng: np.random.Generator, detail: bool = True) -> trimesh.Trimesh:
+    """The footprint extruded to ``height``; with ``detail``, facades as a LIDAR sees a
+    real street: piers and floor bands standing proud of window recesses, sometimes
+    balconies, so walls carry vertical and horizontal edges and no facade is one plane."""
     footprint = shapely.geometry.polygon.orient(footprint, sign=1.0)
-    body = trimesh.creation.extrude_polygon(footprint, height)
-    parts = [body]
-    if rib_spacing > 0:
-        parts += _ribs(np.asarray(footprint.exterior.coords), height, rib_spacing)
+    style = FacadeStyle.draw(rng) if detail else None
+    core = footprint.buffer(-style.recess, join_style="mitre") if style else footprint
+    if style is None or core.is_empty or core.geom_type != "Polygon":
+        parts, style = [trimesh.creation.extrude_polygon(footprint, height)], None
+    else:
+        parts = [trimesh.creation.extrude_polygon(core, height)]
+        ring = np.asarray(footprint.exterior.coords)
+        for a, b in zip(ring[:-1], ring[1:]):
+            parts += _facade(a, b, height, style, rng)
     mesh = trimesh.util.concatenate(parts)
     mesh.apply_translation((0, 0, ground))
     return mesh
 
 
-def _ribs(ring: np.ndarray, height: float, spacing: float) -> list[trimesh.Trimesh]:
-    ribs = []
-    for a, b in zip(ring[:-1], ring[1:]):
-        length = float(np.linalg.norm(b - a))
-        count = int(length // spacing)
-        if count < 2:
-            continue
-        direction = (b - a) / length
-        outward = np.array([direction[1], -direction[0]])  # right of a CCW ring
-        yaw = math.atan2(direction[1], direction[0])
-        for k in range(1, count):
-            foot = a + direction * (k * length / count) + outward * 0.12
-            ribs.append(box((foot[0], foot[1], 0.5 * height), (0.35, 0.24, height), yaw))
-    return ribs
+@dataclass(frozen=True)
+class FacadeStyle:
+    floor: float  # [m] storey height
+    bay: float  # [m] pier spacing
+    pier: float  # [m] pier width
+    recess: float  # [m] window depth behind the facade line
+    band: float  # [m] height of the floor bands (spandrels)
+    balconies: bool
+
+    @classmethod
+    def draw(cls, rng: np.random.Generator) -> "FacadeStyle":
+        return cls(floor=rng.uniform(2.9, 3.5), bay=rng.uniform(2.4, 3.8), pier=rng.uniform(0.5, 1.1),
+                   recess=rng.uniform(0.15, 0.35), band=rng.uniform(0.7, 1.1), balconies=bool(rng.uniform() < 0.35))
+
+
+def _facade(a: np.ndarray, b: np.ndarray, height: float, style: FacadeStyle, rng) -> list[trimesh.Trimesh]:
+    """Boxes along one wall from a to b (footprint ring counter-clockwise)."""
+    length = float(np.linalg.norm(b - a))
+    if length < 2 * style.pier:
+        return []
+    along = (b - a) / length
+    outward = np.array([along[1], -along[0]])  # right of a CCW ring
+    yaw = math.atan2(along[1], along[0])
+    inner = -0.5 * style.recess * outward  # box centres sit inside the facade line
+    parts = []
+    bays = max(1, int(round(length / style.bay)))
+    for i in range(bays + 1):
+        s = np.clip(i * length / bays, 0.5 * style.pier, length - 0.5 * style.pier)
+        foot = a + along * s + inner
+        parts.append(box((foot[0], foot[1], 0.5 * height), (style.pier, style.recess, height), yaw))
+    middle = 0.5 * (a + b) + inner
+    levels = np.arange(0.0, height - 0.5 * style.floor, style.floor)
+    for z in levels:
+        band = min(style.band if z > 0 else 0.6, height - z)
+        parts.append(box((middle[0], middle[1], z + 0.5 * band), (length, style.recess, band), yaw))
+    parts.append(box((middle[0], middle[1], height - 0.4), (length, style.recess, 0.8), yaw))  # parapet
+    if style.balconies:
+        width = 0.8 * length / bays
+        for z in levels[1:]:
+            for i in range(bays):
+                if rng.uniform() < 0.5:
+                    foot = a + along * ((i + 0.5) * length / bays) + outward * 0.6
+                    parts.append(box((foot[0], foot[1], z + style.band - 0.1), (width, 1.2, 0.2), yaw))
+                    rail = foot + outward * 0.55
+                    parts.append(box((rail[0], rail[1], z + style.band + 0.5), (width, 0.06, 0.9), yaw))
+    return parts
 
 
 def heightfield(xs: np.ndarray, ys: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

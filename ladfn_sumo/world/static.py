@@ -58,7 +58,7 @@ class WorldConfig(BaseModel):
     swell: float = Field(0.1, ge=0.0)  # [m] amplitude of the terrain's long waves
     sidewalk_width: float = Field(3.0, ge=0.0)  # [m]
     curb_height: float = Field(0.15, ge=0.0)  # [m]
-    facade_rib_spacing: float = Field(4.0, ge=0.0)  # [m] 0: plain walls
+    facade_detail: bool = True  # piers, floor bands, window recesses, balconies
     tree_spacing: float = Field(7.0, gt=0.5)  # [m] in vegetation polygons
     default_building_height: float = Field(12.0, gt=0.0)  # [m] when a polygon has none
     dressing: Literal["auto", "always", "never"] = "auto"
@@ -230,7 +230,7 @@ def _place_shapes(builder: SceneBuilder, layout: Layout, shapes: list[Shape], co
                 continue
             if shape.type.startswith("building"):
                 height = building_height(shape, config.default_building_height) + 0.3
-                add_building(builder, layout, polygon, height, base, config.facade_rib_spacing)
+                add_building(builder, layout, polygon, height, base, config.facade_detail, rng)
             elif any(word in shape.type for word in VEGETATION_WORDS):
                 fill_with_trees(builder, layout, polygon, config.tree_spacing, base, rng)
             else:
@@ -252,9 +252,9 @@ def building_height(shape: Shape, default: float) -> float:
     return default
 
 
-def add_building(builder, layout, polygon: Polygon, height: float, base: float, rib_spacing: float) -> None:
+def add_building(builder, layout, polygon: Polygon, height: float, base: float, detail: bool, rng) -> None:
     for part in getattr(polygon, "geoms", [polygon]):
-        builder.add(meshes.building(part, height, base, rib_spacing), Label.BUILDING)
+        builder.add(meshes.building(part, height, base, rng, detail), Label.BUILDING)
         layout.buildings.append(part)
 
 

@@ -49,6 +49,7 @@ class World:
         self._caster = make_caster(casting.engine, scene.vertices - self.origin, scene.faces, casting.threads)
         self._boxes = np.zeros((0, 7))  # cx, cy, cz, yaw, half length, half width, half height
         self._box_actor = np.zeros(0, dtype=np.int32)
+        self._spheres = np.zeros((0, 4))
         self.actor_ids: tuple[str, ...] = ()
 
     def set_vehicles(self, vehicles: Sequence[VehicleBox]) -> None:
@@ -61,44 +62,88 @@ class World:
         self._boxes = np.asarray(rows, dtype=float).reshape(-1, 7)
         self._box_actor = np.asarray(owners, dtype=np.int32)
         self.actor_ids = tuple(v.id for v in vehicles)
+        # A bounding sphere per vehicle (x, y, z, radius) culls rays before the boxes do.
+        self._spheres = np.array([(v.x, v.y, 0.5 * v.height, 0.5 * np.sqrt(v.length**2 + (v.width + 0.3)**2 + v.height**2))
+                                  for v in vehicles]).reshape(-1, 4)
 
     def cast(self, origins: np.ndarray, directions: np.ndarray, max_range: float) -> Hits:
         """First hits within ``max_range`` of unit-direction rays from world-frame origins."""
         distance, face = self._caster.cast(origins - self.origin, directions)
         label = np.where(face >= 0, self.scene.labels[np.maximum(face, 0)], Label.NONE).astype(np.uint8)
         actor = np.full(len(distance), -1, dtype=np.int32)
-        near = self._boxes_near(origins, max_range)
-        if len(near):
-            t, box = _ray_boxes(origins, directions, self._boxes[near])
-            closer = t < distance
-            distance = np.where(closer, t, distance)
-            label[closer] = Label.VEHICLE
-            actor[closer] = self._box_actor[near][box[closer]]
+        for vehicle in self._vehicles_near(origins, max_range):
+            rays = _rays_near_sphere(origins, directions, *self._spheres[vehicle])
+            if not len(rays):
+                continue
+            boxes = np.flatnonzero(self._box_actor == vehicle)
+            t, _ = _ray_boxes(origins[rays], directions[rays], self._boxes[boxes])
+            closer = t < distance[rays]
+            hit = rays[closer]
+            distance[hit] = t[closer]
+            label[hit] = Label.VEHICLE
+            actor[hit] = vehicle
         beyond = distance > max_range
         distance[beyond], label[beyond], actor[beyond] = np.inf, Label.NONE, -1
         return Hits(distance, label, actor, self.actor_ids)
 
-    def _boxes_near(self, origins: np.ndarray, max_range: float) -> np.ndarray:
-        if not len(self._boxes):
+    def _vehicles_near(self, origins: np.ndarray, max_range: float) -> np.ndarray:
+        if not len(self._spheres):
             return np.zeros(0, dtype=int)
         low, high = origins[:, :2].min(axis=0), origins[:, :2].max(axis=0)
         centre, spread = 0.5 * (low + high), 0.5 * float(np.linalg.norm(high - low))
-        reach = max_range + spread + np.linalg.norm(self._boxes[:, 4:6], axis=1)
-        return np.flatnonzero(np.linalg.norm(self._boxes[:, :2] - centre, axis=1) < reach)
+        reach = max_range + spread + self._spheres[:, 3]
+        return np.flatnonzero(np.linalg.norm(self._spheres[:, :2] - centre, axis=1) < reach)
 
 
 def vehicle_parts(v: VehicleBox) -> list[tuple[float, ...]]:
-    """Boxes (cx, cy, cz, yaw, half extents) making up a vehicle."""
+    """Boxes (cx, cy, cz, yaw, half extents) making up a vehicle in the world.
+
+    Not one box: a LIDAR sees wheels, mirrors, bumpers, window pillars and the cabin's
+    inside through the glass, and these move with the vehicle. A vehicle beside the ego
+    at its speed is then textured structure that looks static to the sensor, which is
+    what misleads LIDAR odometry in traffic."""
     c, s = np.cos(v.yaw), np.sin(v.yaw)
-    hl, hw = 0.5 * v.length, 0.5 * v.width
-    if v.height > TALL_VEHICLE:
-        zc = 0.5 * (CLEARANCE + v.height)
-        return [(v.x, v.y, zc, v.yaw, hl, hw, 0.5 * (v.height - CLEARANCE))]
-    belt = CLEARANCE + 0.45 * (v.height - CLEARANCE)  # [m] where the cabin starts
-    body = (v.x, v.y, 0.5 * (CLEARANCE + belt), v.yaw, hl, hw, 0.5 * (belt - CLEARANCE))
-    back = -0.08 * v.length  # cabins sit behind the middle
-    cabin = (v.x + back * c, v.y + back * s, 0.5 * (belt + v.height), v.yaw, 0.28 * v.length, 0.9 * hw, 0.5 * (v.height - belt))
-    return [body, cabin]
+    out = []
+    for lx, ly, lz, hx, hy, hz in _local_parts(v.length, v.width, v.height):
+        out.append((v.x + c * lx - s * ly, v.y + s * lx + c * ly, lz, v.yaw, hx, hy, hz))
+    return out
+
+
+def _local_parts(length: float, width: float, height: float) -> list[tuple[float, ...]]:
+    """(x, y, z centre, half x, half y, half z) in the vehicle frame (x forward, y left)."""
+    hl, hw = 0.5 * length, 0.5 * width
+    wheel_x, wheel_r = hl - min(0.9, 0.2 * length), 0.33
+    parts = [(sx * wheel_x, sy * (hw - 0.12), wheel_r, wheel_r, 0.13, wheel_r) for sx in (1, -1) for sy in (1, -1)]
+    parts += [(sx * (hl - 0.05), 0.0, 0.45, 0.07, hw - 0.05, 0.12) for sx in (1, -1)]  # bumpers
+    if height > TALL_VEHICLE:  # van, truck, bus: a cargo box behind a lower cab
+        cab = min(1.2, 0.25 * length)
+        box_len = length - cab
+        parts.append((-hl + 0.5 * box_len, 0.0, 0.5 * (CLEARANCE + height), 0.5 * box_len, hw, 0.5 * (height - CLEARANCE)))
+        cab_top = height - 0.45
+        parts.append((hl - 0.5 * cab, 0.0, 0.5 * (CLEARANCE + cab_top), 0.5 * cab, hw - 0.03, 0.5 * (cab_top - CLEARANCE)))
+        mirror_x, mirror_z = hl - cab, cab_top - 0.4
+        for k in (0.25, 0.5, 0.75):  # side seams and rails of the cargo box
+            for sy in (1, -1):
+                parts.append((-hl + k * box_len, sy * (hw + 0.02), 0.55 * height, 0.05, 0.03, 0.3 * height))
+    else:  # car: body below the belt line, cabin of pillars and roof over a seat block
+        belt = CLEARANCE + 0.42 * (height - CLEARANCE)
+        parts.append((0.0, 0.0, 0.5 * (CLEARANCE + belt), hl, hw, 0.5 * (belt - CLEARANCE)))
+        front, rear = 0.2 * length, -0.35 * length
+        for x in (front, 0.5 * (front + rear), rear):  # A, B and C pillars
+            parts.append((x, 0.0, 0.5 * (belt + height - 0.08), 0.07, hw - 0.1, 0.5 * (height - 0.08 - belt)))
+        parts.append((0.5 * (front + rear), 0.0, height - 0.04, 0.5 * (front - rear), hw - 0.1, 0.04))  # roof
+        parts.append((0.5 * (front + rear), 0.0, belt + 0.25, 0.4 * (front - rear), hw - 0.3, 0.25))  # seats
+        mirror_x, mirror_z = front, belt + 0.1
+    parts += [(mirror_x, sy * (hw + 0.12), mirror_z, 0.08, 0.1, 0.07) for sy in (1, -1)]
+    return parts
+
+
+def _rays_near_sphere(origins: np.ndarray, directions: np.ndarray, x: float, y: float, z: float, radius: float) -> np.ndarray:
+    """Indices of the rays passing within ``radius`` of (x, y, z) ahead of their origin."""
+    rel = np.array([x, y, z]) - origins
+    along = np.einsum("ij,ij->i", rel, directions)
+    miss2 = np.einsum("ij,ij->i", rel, rel) - along**2
+    return np.flatnonzero((miss2 < radius * radius) & (along > -radius))
 
 
 def _ray_boxes(origins: np.ndarray, directions: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -116,7 +116,7 @@ def test_vehicle_points_carry_the_id_of_the_vehicle_they_lie_on(scene3_sweeps):
         c, s = np.cos(box.yaw), np.sin(box.yaw)
         dx, dy = point[0] - box.x, point[1] - box.y
         along, across = c * dx + s * dy, -s * dx + c * dy
-        assert abs(along) < box.length / 2 + 1.0 and abs(across) < box.width / 2 + 0.1
+        assert abs(along) < box.length / 2 + 1.0 and abs(across) < box.width / 2 + 0.3
         assert point[2] < box.height + 0.1
     assert set(np.array(scan.actor_ids)[np.unique(scan.actor[vehicle])]) == {"van", "car"}
 

@@ -1,0 +1,46 @@
+"""The ``kiss`` backend: the KISS-ICP library (Vizzo et al., RA-L 2023), point-to-point
+ICP against a voxel-hash local map with adaptive threshold and constant-velocity
+deskewing, configured for a sparse 16-beam sensor."""
+
+from __future__ import annotations
+
+import numpy as np
+from kiss_icp.config import KISSConfig
+from kiss_icp.kiss_icp import KissICP
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class KissSettings(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    voxel_size: float = Field(0.5, gt=0.0)  # [m] KISS-ICP default is range / 100
+    max_points_per_voxel: int = Field(20, ge=1)
+    deskew: bool = True
+    initial_threshold: float = Field(2.0, gt=0.0)  # [m]
+    min_motion_th: float = Field(0.1, ge=0.0)  # [m]
+    max_num_iterations: int = Field(500, ge=1)
+    convergence_criterion: float = Field(1e-4, gt=0.0)
+    max_num_threads: int = Field(1, ge=0)  # 1: deterministic (a parallel sum's order varies); 0: all cores
+
+
+class KissOdometry:
+    def __init__(self, settings: KissSettings, max_range: float, min_range: float) -> None:
+        config = KISSConfig()
+        config.data.max_range = max_range
+        config.data.min_range = min_range
+        config.data.deskew = settings.deskew
+        config.mapping.voxel_size = settings.voxel_size
+        config.mapping.max_points_per_voxel = settings.max_points_per_voxel
+        config.adaptive_threshold.initial_threshold = settings.initial_threshold
+        config.adaptive_threshold.min_motion_th = settings.min_motion_th
+        config.registration.max_num_iterations = settings.max_num_iterations
+        config.registration.convergence_criterion = settings.convergence_criterion
+        config.registration.max_num_threads = settings.max_num_threads
+        self._kiss = KissICP(config)
+
+    def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None, found=None) -> np.ndarray:
+        """Pose of the sensor at the end of this sweep in the odometry frame (first = I):
+        KISS-ICP deskews every point to the sweep's last instant. ``rings`` and
+        ``found`` (LOAM features) are not used."""
+        self._kiss.register_frame(np.asarray(points, dtype=np.float64), np.asarray(times, dtype=np.float64))
+        return self._kiss.last_pose.copy()
