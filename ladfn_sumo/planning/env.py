@@ -1,0 +1,205 @@
+"""The paper's waypoint MDP as a highway-env environment, ``ladfn-waypoint-v0``.
+
+highway-env's ``AbstractEnv`` owns the order of ``step()``; this subclass fills its
+hooks with the abstraction of ``mdp.py`` (one transition per step, only the vehicles the
+state needs), so PPO trains on it at thousands of steps per second. A highway-env road
+and vehicles mirror the state for the viewer (``render_mode="rgb_array"``).
+
+Observation (``slots`` traffic slots, default 2 as in the paper), normalised for the
+network and clipped to [-1, 1]:
+
+    x_e / 50 m, y_e / 10 m, y_c, edge_l / 10 m, edge_r / 10 m,
+    per slot (nearest vehicles first): presence, (x_i - x_e) / 25 m, (y_i - y_e) / 10 m, v_i / 5 m/step
+
+Traffic positions are given relative to the ego (the same information as the paper's RL
+frame coordinates, x_e being in the state, but at the resolution that collisions need).
+
+Configuration (highway-env's config dict; ``reward`` is checked by ``RewardConfig``):
+``duration`` 10 steps, ``step_duration`` 0.4 s, ``cruise_speed`` 8 m/s, ``max_traffic``
+2 vehicles, ``lanes`` [2, 5], ``lane_width`` 3.5 m, ``traffic_speed`` [4, 11] m/s.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from gymnasium import spaces
+from highway_env.envs.common.abstract import AbstractEnv
+from highway_env.envs.common.action import ActionType
+from highway_env.envs.common.observation import ObservationType
+from highway_env.road.lane import StraightLane
+from highway_env.road.road import Road, RoadNetwork
+from highway_env.vehicle.kinematics import Vehicle
+
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
+
+X_SCALE, Y_SCALE, V_SCALE = 50.0, 10.0, 5.0  # [m], [m], [m/step]
+REL_X_SCALE = 25.0  # [m] traffic ahead/behind the ego
+
+
+def encode(state: PlannerState, slots: int) -> np.ndarray:
+    """The observation vector of a state (see module docstring)."""
+    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE]
+    rel = state.traffic[:, :2] - (state.x_e, state.y_e)
+    order = np.argsort(np.hypot(rel[:, 0], rel[:, 1]))[:slots]
+    slot = np.zeros((slots, 4))
+    for k, i in enumerate(order):
+        slot[k] = (1.0, rel[i, 0] / REL_X_SCALE, rel[i, 1] / Y_SCALE, state.traffic[i, 2] / V_SCALE)
+    return np.clip(np.r_[head, slot.ravel()], -1.0, 1.0).astype(np.float32)
+
+
+class StateObservation(ObservationType):
+    def __init__(self, env: "WaypointEnv", slots: int = 2, **kwargs) -> None:
+        super().__init__(env)
+        self.slots = slots
+
+    def space(self) -> spaces.Space:
+        return spaces.Box(-1.0, 1.0, shape=(5 + 4 * self.slots,), dtype=np.float32)
+
+    def observe(self) -> np.ndarray:
+        return encode(self.env.state, self.slots)
+
+
+class WaypointAction(ActionType):
+    """20 waypoints: a_x in {1, 2, 3, 5} m x a_y in {-2, -1, 0, 1, 2} m (index = 5 i_x + i_y)."""
+
+    def space(self) -> spaces.Space:
+        return spaces.Discrete(len(mdp.ACTIONS))
+
+    @property
+    def vehicle_class(self):
+        return Vehicle
+
+    def act(self, action) -> None:  # the environment applies the MDP's transition itself
+        pass
+
+    def get_available_actions(self) -> list[int]:
+        return list(range(len(mdp.ACTIONS)))
+
+
+class WaypointEnv(AbstractEnv):
+    @classmethod
+    def default_config(cls) -> dict:
+        config = super().default_config()
+        config.update({
+            "observation": {"type": "LadfnState", "slots": 2},
+            "action": {"type": "LadfnWaypoint"},
+            "simulation_frequency": 1,  # one transition per planner step
+            "policy_frequency": 1,
+            "duration": 10,  # [steps]
+            "step_duration": 0.4,  # [s] one planner step
+            "cruise_speed": 8.0,  # [m/s] the speed the progress term rewards most
+            "max_traffic": 2,  # vehicles, 0..max_traffic per episode
+            "lanes": [2, 5],  # lanes per road, drawn uniformly
+            "lane_width": 3.5,  # [m]
+            "traffic_speed": [4.0, 11.0],  # [m/s]
+            "traffic_spread": [-20.0, 30.0],  # [m] where traffic starts, relative to the ego
+            "reward": {},  # overrides of RewardConfig
+            "screen_width": 900,
+            "screen_height": 250,
+            "scaling": 7.0,
+            "centering_position": [0.3, 0.5],
+        })
+        return config
+
+    def define_spaces(self) -> None:
+        self.observation_type = StateObservation(self, **self.config["observation"])
+        self.action_type = WaypointAction(self, **self.config["action"])
+        self.observation_space = self.observation_type.space()
+        self.action_space = self.action_type.space()
+
+    @property
+    def cruise(self) -> float:
+        """The reference speed a_ref [m/step]."""
+        return self.config["cruise_speed"] * self.config["step_duration"]
+
+    def _reset(self) -> None:
+        self.reward_config = RewardConfig(**self.config["reward"])
+        options = getattr(self, "_initial_state", None)
+        self.state = options if options is not None else self._random_state()
+        self._initial_state = None
+        self.outcome: mdp.Outcome | None = None
+        self._build_road()
+
+    def reset_to(self, state: PlannerState):
+        """Start an episode from a given state (tests, evaluation)."""
+        self._initial_state = state
+        return self.reset()
+
+    def _random_state(self) -> PlannerState:
+        rng = self.np_random
+        lanes = int(rng.integers(self.config["lanes"][0], self.config["lanes"][1] + 1))
+        half = 0.5 * lanes * self.config["lane_width"]
+        margin = RewardConfig(**self.config["reward"]).edge_margin
+        y_e = float(rng.uniform(-half + margin, half - margin))
+        roll = rng.uniform()
+        if roll < 0.3:
+            y_c = float(rng.choice([-1, 1]) * rng.uniform(0.7, 1.0))
+        elif roll < 0.6:
+            y_c = float(rng.uniform(-0.3, 0.3))
+        else:
+            y_c = float(rng.uniform(-1.0, 1.0))
+        return PlannerState(0.0, y_e, y_c, half, -half, self._random_traffic(lanes, half, y_e))
+
+    def _random_traffic(self, lanes: int, half: float, y_e: float) -> np.ndarray:
+        rng = self.np_random
+        count = int(rng.integers(0, self.config["max_traffic"] + 1))
+        low, high = (v * self.config["step_duration"] for v in self.config["traffic_speed"])
+        cars = []
+        while len(cars) < count:
+            lane = int(rng.integers(lanes))
+            car = (float(rng.uniform(*self.config["traffic_spread"])), -half + (lane + 0.5) * self.config["lane_width"],
+                   float(rng.uniform(low, high)))
+            if np.hypot(car[0], car[1] - y_e) > 5.0:
+                cars.append(car)
+        return np.array(cars, dtype=float).reshape(-1, 3)
+
+    def _simulate(self, action=None) -> None:
+        self.outcome = mdp.step(self.state, int(action), self.reward_config, self.cruise)
+        self.state = self.outcome.state
+        self.steps += 1
+        if self.render_mode is not None:
+            self._sync_vehicles()
+
+    def _reward(self, action) -> float:
+        return self.outcome.reward
+
+    def _rewards(self, action) -> dict[str, float]:
+        if self.outcome is None:
+            return {name: 0.0 for name in ("feature", "traffic", "progress", "collision", "departure")}
+        return dict(self.outcome.rewards)
+
+    def _is_terminated(self) -> bool:
+        return self.outcome is not None and (self.outcome.collided or self.outcome.departed)
+
+    def _is_truncated(self) -> bool:
+        return self.steps >= self.config["duration"]
+
+    def _info(self, obs, action=None) -> dict:
+        done = self.outcome
+        return {
+            "rewards": self._rewards(action),
+            "collision": bool(done and done.collided),
+            "departure": bool(done and done.departed),
+            "action": action,
+        }
+
+    # -- the highway-env mirror, for the viewer (y is flipped: highway-env draws right positive)
+    def _build_road(self) -> None:
+        network = RoadNetwork()
+        width = self.config["lane_width"]
+        lanes = int(round((self.state.edge_l - self.state.edge_r) / width))
+        for k in range(lanes):
+            y = -(self.state.edge_r + (k + 0.5) * width)
+            network.add_lane("a", "b", StraightLane([-60.0, y], [400.0, y], width=width))
+        self.road = Road(network=network, np_random=self.np_random)
+        self.vehicle = Vehicle(self.road, [self.state.x_e, -self.state.y_e], 0.0, self.cruise / self.config["step_duration"])
+        self.road.vehicles = [self.vehicle] + [Vehicle(self.road, [x, -y], 0.0, v / self.config["step_duration"])
+                                               for x, y, v in self.state.traffic]
+
+    def _sync_vehicles(self) -> None:
+        ego, *others = self.road.vehicles
+        ego.position = np.array([self.state.x_e, -self.state.y_e])
+        ego.crashed = bool(self.outcome and self.outcome.collided)
+        for vehicle, (x, y, _) in zip(others, self.state.traffic):
+            vehicle.position = np.array([x, -y])

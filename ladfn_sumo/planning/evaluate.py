@@ -1,0 +1,81 @@
+"""Planner evaluation on seeded initial states: the PPO policy against three baselines.
+
+- ``keep-lane``: a_y = 0 and the a_x closest to the speed of the traffic within the
+  proximity radius (the cruise speed when none is near): Vanilla Stanley's behaviour.
+- ``random``: uniform over the 20 actions.
+- ``greedy``: one-step lookahead, the action with the highest immediate reward.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import gymnasium as gym
+import numpy as np
+
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.mdp import PlannerState
+
+Policy = Callable[[PlannerState, np.ndarray, "gym.Env"], int]
+TERMS = ("feature", "traffic", "progress", "collision", "departure")
+
+
+def keep_lane(state: PlannerState, obs, env) -> int:
+    near = np.hypot(state.traffic[:, 0] - state.x_e, state.traffic[:, 1] - state.y_e) <= env.unwrapped.reward_config.proximity
+    speed = float(np.mean(state.traffic[near, 2])) if near.any() else env.unwrapped.cruise
+    ax = min(mdp.A_X, key=lambda a: abs(a - speed))
+    return mdp.ACTIONS.index((ax, 0.0))
+
+
+def greedy(state: PlannerState, obs, env) -> int:
+    inner = env.unwrapped
+    rewards = [mdp.step(state, a, inner.reward_config, inner.cruise).reward for a in range(len(mdp.ACTIONS))]
+    return int(np.argmax(rewards))
+
+
+def random_policy(seed: int) -> Policy:
+    rng = np.random.default_rng(seed)
+    return lambda state, obs, env: int(rng.integers(len(mdp.ACTIONS)))
+
+
+def ppo_policy(model) -> Policy:
+    return lambda state, obs, env: int(model.predict(obs, deterministic=True)[0])
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    episodes: int
+    success_rate: float  # no collision, no road departure
+    mean_return: float
+    collision_rate: float
+    departure_rate: float
+    terms: dict[str, float]  # mean per-episode sum of each reward term
+
+    def as_dict(self) -> dict:
+        return {"episodes": self.episodes, "success_rate": self.success_rate, "mean_return": self.mean_return,
+                "collision_rate": self.collision_rate, "departure_rate": self.departure_rate, "terms": self.terms}
+
+
+def evaluate(policy: Policy, episodes: int = 1000, seed: int = 0, config: dict | None = None) -> Evaluation:
+    """Run ``policy`` from the initial states of seeds seed..seed+episodes-1."""
+    env = gym.make("ladfn-waypoint-v0", config=config or {})
+    returns, collided, departed, failed = [], 0, 0, 0
+    sums = {name: 0.0 for name in TERMS}
+    for k in range(episodes):
+        obs, _ = env.reset(seed=seed + k)
+        total, done, info = 0.0, False, {}
+        while not done:
+            action = policy(env.unwrapped.state, obs, env)
+            obs, reward, terminated, truncated, info = env.step(action)
+            total += reward
+            for name in TERMS:
+                sums[name] += info["rewards"][name]
+            done = terminated or truncated
+        returns.append(total)
+        collided += info["collision"]
+        departed += info["departure"]
+        failed += info["collision"] or info["departure"]
+    env.close()
+    return Evaluation(episodes, 1.0 - failed / episodes, float(np.mean(returns)),
+                      collided / episodes, departed / episodes, {n: v / episodes for n, v in sums.items()})

@@ -1,0 +1,65 @@
+"""The runtime planner: unroll the PPO policy n steps through the same abstraction it
+was trained on (traffic at constant speed, ``y_c`` held) and return the waypoints.
+
+Deterministic actions. The shipped model (package data) is loaded by default; its card
+(``ladfn_ppo.json``) names the environment settings it was trained with, and the planner
+refuses a configuration that disagrees with them.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from ladfn_sumo.errors import ConfigError
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.env import encode
+from ladfn_sumo.planning.mdp import PlannerState
+
+DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
+
+
+class PlannerConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    model: Path | None = None  # None: the shipped model
+    horizon: int = Field(10, ge=1)  # n, steps unrolled per plan (the training episode length)
+    replan_every: float = Field(1.0, gt=0.0)  # [s] receding horizon
+    slots: int = Field(2, ge=0)  # traffic slots, as trained
+    step_duration: float = Field(0.4, gt=0.0)  # [s] one planner step, as trained
+    cruise_speed: float = Field(8.0, gt=0.0)  # [m/s], as trained
+
+
+class Planner:
+    def __init__(self, config: PlannerConfig) -> None:
+        from stable_baselines3 import PPO
+
+        path = Path(config.model or DEFAULT_MODEL)
+        if not path.is_file():
+            raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
+        self.config = config
+        self._check_card(path.with_suffix(".json"))
+        self.model = PPO.load(path, device="cpu")
+
+    def _check_card(self, card_path: Path) -> None:
+        if not card_path.is_file():
+            return
+        trained = json.loads(card_path.read_text())["config"].get("env_config", {})
+        for key, ours in (("step_duration", self.config.step_duration), ("cruise_speed", self.config.cruise_speed)):
+            if key in trained and abs(trained[key] - ours) > 1e-9:
+                raise ConfigError(f"{card_path}: the model was trained with {key}={trained[key]}, not {ours}")
+
+    def action(self, state: PlannerState) -> int:
+        obs = encode(state, self.config.slots)
+        return int(self.model.predict(obs, deterministic=True)[0])
+
+    def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:
+        """(n + 1, 2) waypoints (X, Y) in the RL frame, the ego's position first."""
+        points = [(state.x_e, state.y_e)]
+        for _ in range(n or self.config.horizon):
+            state = mdp.transition(state, self.action(state))
+            points.append((state.x_e, state.y_e))
+        return np.asarray(points)

@@ -1,0 +1,107 @@
+"""PPO training of the waypoint policy with the paper's settings (§IV-B): actor and
+critic MLPs 64-64-32-32-16-16 with ReLU, batch 128, gamma 0.9999 (stable-baselines3).
+
+Training is observed through callbacks: an evaluation callback keeps the best model on
+seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import gymnasium as gym
+import torch
+from pydantic import BaseModel, ConfigDict, Field
+from stable_baselines3 import PPO
+from stable_baselines3.common.callbacks import EvalCallback
+from stable_baselines3.common.env_util import make_vec_env
+
+import ladfn_sumo  # noqa: F401  (registers ladfn-waypoint-v0)
+from ladfn_sumo.planning.evaluate import evaluate, ppo_policy
+
+NET = [64, 64, 32, 32, 16, 16]  # the paper's hidden layers, actor and critic
+
+
+class TrainConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    timesteps: int = Field(600_000, ge=1)
+    seed: int = 0
+    envs: int = Field(4, ge=1)  # parallel environments (in-process: deterministic)
+    learning_rate: float = Field(3e-4, gt=0.0)
+    n_steps: int = Field(2048, ge=8)  # per environment and rollout: long rollouts train better here
+    n_epochs: int = Field(10, ge=1)
+    ent_coef: float = Field(0.005, ge=0.0)
+    batch_size: int = Field(128, ge=2)  # the paper's
+    gamma: float = Field(0.9999, gt=0.0, le=1.0)  # the paper's
+    net: list[int] = NET
+    eval_every: int = Field(20_000, ge=1)  # timesteps between evaluations
+    eval_episodes: int = Field(200, ge=1)  # seeded states, disjoint from the final evaluation
+    final_episodes: int = Field(1000, ge=1)  # on the environment's default initial states
+    # Training states: traffic starts closer to the ego than in the evaluation's default
+    # states, so the rarer close encounters are practised often enough.
+    env_config: dict = {"traffic_spread": [-15.0, 25.0]}
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    model_path: Path
+    card_path: Path
+    card: dict
+
+
+def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard: Path | None = None) -> TrainResult:
+    torch.set_num_threads(1)  # tiny networks: threads only add overhead and nondeterminism
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": config.env_config})
+    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=1, seed=10_000 + config.seed, env_kwargs={"config": config.env_config})
+    logs = tensorboard if tensorboard is not None and importlib.util.find_spec("tensorboard") else None
+    model = PPO(
+        "MlpPolicy", vec, learning_rate=config.learning_rate, n_steps=config.n_steps, batch_size=config.batch_size,
+        n_epochs=config.n_epochs, gamma=config.gamma, ent_coef=config.ent_coef, seed=config.seed, device="cpu",
+        policy_kwargs={"net_arch": {"pi": list(config.net), "vf": list(config.net)}, "activation_fn": torch.nn.ReLU},
+        tensorboard_log=str(logs) if logs else None, verbose=0,
+    )
+    best_dir = out.parent / f".{out.stem}_best"
+    callback = EvalCallback(eval_env, n_eval_episodes=config.eval_episodes, eval_freq=max(1, config.eval_every // config.envs),
+                            best_model_save_path=str(best_dir), deterministic=True, verbose=0)
+    start = time.perf_counter()
+    model.learn(total_timesteps=config.timesteps, callback=callback, progress_bar=progress_bar)
+    wall = time.perf_counter() - start
+    best = best_dir / "best_model.zip"
+    if best.exists():
+        model = PPO.load(best, device="cpu")
+    model.save(out)
+    final = evaluate(ppo_policy(model), episodes=config.final_episodes, seed=0)
+    card = {
+        "config": config.model_dump(),
+        "seed": config.seed,
+        "timesteps": config.timesteps,
+        "wall_time_s": round(wall, 1),
+        "steps_per_s": round(config.timesteps / wall, 1),
+        "best_eval_mean_reward": float(callback.best_mean_reward),
+        "evaluation": final.as_dict(),
+        "torch": torch.__version__,
+    }
+    card_path = out.with_suffix(".json")
+    card_path.write_text(json.dumps(card, indent=2) + "\n")
+    for leftover in best_dir.glob("*"):
+        leftover.unlink()
+    if best_dir.exists():
+        best_dir.rmdir()
+    vec.close()
+    eval_env.close()
+    return TrainResult(out.with_suffix(".zip"), card_path, card)
+
+
+def load_model(path: Path) -> PPO:
+    return PPO.load(Path(path), device="cpu")
+
+
+def environment(config: dict | None = None) -> gym.Env:
+    return gym.make("ladfn-waypoint-v0", config=config or {})

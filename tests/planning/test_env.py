@@ -1,0 +1,104 @@
+"""The waypoint MDP as a highway-env environment: API checks, spaces, reward formulas."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env as gym_check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import ladfn_sumo  # noqa: F401
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
+
+
+def test_registered_and_registering_twice_is_harmless():
+    ladfn_sumo._register_envs()
+    env = gym.make("ladfn-waypoint-v0")
+    assert env.action_space.n == 20
+    assert env.observation_space.shape == (13,)
+
+
+def test_gymnasium_and_sb3_check_env():
+    gym_check_env(gym.make("ladfn-waypoint-v0").unwrapped, skip_render_check=True)
+    sb3_check_env(gym.make("ladfn-waypoint-v0").unwrapped)
+
+
+def test_rollouts_stay_inside_the_observation_space_and_end_within_10_steps():
+    env = gym.make("ladfn-waypoint-v0", config={"max_traffic": 2})
+    rng = np.random.default_rng(0)
+    for seed in range(40):
+        obs, _ = env.reset(seed=seed)
+        for step in range(1, 11):
+            assert env.observation_space.contains(obs)
+            obs, _, terminated, truncated, info = env.step(int(rng.integers(20)))
+            assert set(info["rewards"]) == {"feature", "traffic", "progress", "collision", "departure"}
+            if terminated or truncated:
+                break
+        assert step <= 10 and (terminated or truncated)
+
+
+def test_traffic_slots_are_configurable():
+    env = gym.make("ladfn-waypoint-v0", config={"observation": {"type": "LadfnState", "slots": 4}})
+    assert env.observation_space.shape == (5 + 16,)
+
+
+def test_render_rgb_array():
+    env = gym.make("ladfn-waypoint-v0", render_mode="rgb_array")
+    env.reset(seed=1)
+    env.step(12)
+    frame = env.render()
+    assert frame.ndim == 3 and frame.shape[2] == 3
+
+
+def _state(y_e=0.0, y_c=0.0, traffic=()):
+    return PlannerState(0.0, y_e, y_c, 5.25, -5.25, np.array(traffic, dtype=float).reshape(-1, 3))
+
+
+def test_feature_reward_is_the_papers_formula():
+    config = RewardConfig()
+    action = mdp.ACTIONS.index((3.0, 1.0))
+    out = mdp.step(_state(y_e=1.0, y_c=0.8), action, config, cruise=3.2)
+    y_min, y_max = -5.25 + config.edge_margin, 5.25 - config.edge_margin
+    y_hat = 2 * (2.0 - y_min) / (y_max - y_min) - 1
+    expected = config.K1 * 0.8**3 * y_hat - config.K2 * (1 - 0.8**3) * 1.0
+    assert out.rewards["feature"] == pytest.approx(expected)
+    assert out.rewards["traffic"] == 0.0
+    assert out.rewards["progress"] == pytest.approx(config.progress * 3.0 / 3.2)
+
+
+def test_traffic_reward_is_the_papers_formula_and_replaces_f_in_proximity():
+    config = RewardConfig()
+    action = mdp.ACTIONS.index((5.0, -2.0))
+    near, far = (6.0, 3.5, 3.0), (40.0, -3.5, 3.0)  # (x, y, v [m/step])
+    out = mdp.step(_state(y_e=0.0, y_c=1.0, traffic=[near, far]), action, config, cruise=3.2)
+    gap_after, gap_before = abs(3.5 - (-2.0)), abs(3.5 - 0.0)
+    expected = config.K3 * abs(5.0 - 3.0) + config.K4 * (gap_after - gap_before)
+    assert out.rewards["traffic"] == pytest.approx(expected)  # only the near vehicle counts
+    assert out.rewards["feature"] == 0.0  # R = P T + (1 - P) F with P = 1
+    assert out.rewards["progress"] == pytest.approx(config.progress * (3.2 - 1.8) / 3.2)
+
+
+def test_collision_and_departure_end_with_penalties():
+    config = RewardConfig()
+    crash = mdp.step(_state(traffic=[(3.0, 0.0, 0.0)]), mdp.ACTIONS.index((3.0, 0.0)), config, 3.2)
+    assert crash.collided and crash.rewards["collision"] == -config.collision_penalty
+    off = mdp.step(_state(y_e=4.0), mdp.ACTIONS.index((1.0, 2.0)), config, 3.2)
+    assert off.departed and off.rewards["departure"] == -config.departure_penalty
+
+
+def test_even_power_is_refused():
+    with pytest.raises(ValueError, match="odd"):
+        RewardConfig(O=2)
+
+
+def test_tiny_ppo_learn_runs():
+    from stable_baselines3 import PPO
+
+    env = gym.make("ladfn-waypoint-v0")
+    model = PPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=1, policy_kwargs={"net_arch": [8]}, seed=0,
+                device="cpu")
+    model.learn(total_timesteps=256)
+    action, _ = model.predict(env.reset(seed=0)[0], deterministic=True)
+    assert env.action_space.contains(int(action))
