@@ -10,6 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import time
+from collections import defaultdict
+
 import numpy as np
 
 from ladfn_sumo.geometry import planar_pose
@@ -50,6 +53,7 @@ class CoSimulation:
         self.bridge = SumoBridge(scenario, sumo or SumoConfig(), seed)
         self.frame: RouteFrame | None = None
         self.ego_pose: tuple[float, float, float] | None = None  # x, y, yaw of the box centre
+        self.timing: dict[str, float] = defaultdict(float)  # [s] spent per stage
 
     def start(self) -> VehicleBox:
         """Start SUMO, wait for the ego to depart; returns the ego's starting box."""
@@ -72,13 +76,22 @@ class CoSimulation:
     def tick(self, next_pose: tuple[float, float, float]) -> Tick:
         """Move the ego to ``next_pose`` (box centre x, y, yaw) over one tick."""
         start = self.sensor_pose(self.ego_pose)
+        clock = time.perf_counter()
         self.bridge.place_ego(*next_pose)
         events = self.bridge.step()
         traffic = self.bridge.traffic()
+        clock = self._lap("sumo", clock)
         self.world.set_vehicles(traffic)
+        clock = self._lap("world", clock)
         scan = self.lidar.scan(start, self.sensor_pose(next_pose))
+        self._lap("lidar", clock)
         self.ego_pose = next_pose
         return Tick(self.bridge.time, scan, traffic, events)
+
+    def _lap(self, stage: str, since: float) -> float:
+        now = time.perf_counter()
+        self.timing[stage] += now - since
+        return now
 
     def close(self) -> None:
         self.bridge.close()

@@ -1,30 +1,95 @@
-"""python -m ladfn_sumo.run SCENARIO.sumocfg [--out DIR]
+"""Run one closed-loop experiment and write its results folder.
 
-At this stage of the project: drive the ego along its lane at its cruise speed and save
-the sensor preview (the closed loop with odometry and the planner comes next).
+examples:
+  python -m ladfn_sumo.run scenarios/scene3.sumocfg
+  python -m ladfn_sumo.run scenarios/scene3.sumocfg --method stanley --filter --out results/s3_stanley_f
+  python -m ladfn_sumo.run scenarios/scene2.sumocfg --lidar-range 55 --odometry kiss --seed 2
+  python -m ladfn_sumo.run my_road.sumocfg --config my_settings.yaml
+
+The folder holds config.yaml (effective config), gt.tum and est.tum (evo reads them:
+evo_ape tum gt.tum est.tum), metrics.json, trajectory.png, drift.png, map.ply (the
+accumulated point cloud, placed with the estimated poses) and timing.json.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
+
+from ladfn_sumo.errors import LadfnError
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="python -m ladfn_sumo.run", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("scenario", type=Path, help="a SUMO .sumocfg whose routes mark the ego (ladfn.ego)")
+    parser.add_argument("--method", choices=["stanley", "ladfn"], default=None, help="default: ladfn")
+    parser.add_argument("--filter", action="store_true", default=None, help='drop vehicle points ("+F")')
+    parser.add_argument("--lidar-range", type=float, default=None, metavar="M", help="default: 45 m")
+    parser.add_argument("--odometry", choices=["kiss", "loam"], default=None, help="default: loam")
+    parser.add_argument("--seed", type=int, default=None, help="default: 0")
+    parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml", help="settings that differ from the defaults")
+    parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="default: results/<scene>_<method>[_f]")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    return parser.parse_args(argv)
+
+
+def overrides(args: argparse.Namespace) -> dict:
+    chosen = {"run": {}, "lidar": {}, "odometry": {}}
+    if args.method is not None:
+        chosen["run"]["method"] = args.method
+    if args.filter:
+        chosen["run"]["filter"] = True
+    if args.seed is not None:
+        chosen["run"]["seed"] = args.seed
+    if args.lidar_range is not None:
+        chosen["lidar"]["range"] = args.lidar_range
+    if args.odometry is not None:
+        chosen["odometry"]["backend"] = args.odometry
+    return {k: v for k, v in chosen.items() if v}
+
+
+def run(args: argparse.Namespace) -> dict:
+    from ladfn_sumo.config import dump_config, load_config
+    from ladfn_sumo.evaluation.report import write_results
+    from ladfn_sumo.loop import ClosedLoop
+    from ladfn_sumo.simulation.scenario import load_scenario
+
+    config = load_config(args.config, overrides(args))
+    scenario = load_scenario(args.scenario)
+    name = f"{scenario.name}_{config.run.method}{'_f' if config.run.filter else ''}"
+    out = args.out or Path("results") / name
+    loop = ClosedLoop(scenario, config)
+    start = time.perf_counter()
+    if args.quiet:
+        result = loop.run()
+    else:
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        with Progress(TextColumn(f"[bold]{name}"), BarColumn(), TextColumn("{task.fields[done]:.0f}/{task.total:.0f} m"),
+                      TimeElapsedColumn()) as bar:
+            task = bar.add_task(name, total=1.0, done=0.0)
+            result = loop.run(lambda done, total: bar.update(task, completed=done / total, total=total, done=done))
+    wall = time.perf_counter() - start
+    result.timing["wall"] = wall
+    write_results(out, result, dump_config(config))
+    m = result.metrics
+    print(f"{out}: {m['end_reason']} after {m['distance_m']:.0f} m in {m['duration_s']:.1f} s simulated "
+          f"({m['duration_s'] / wall:.2f}x real time)")
+    print(f"  average drift {m['avg_drift_m']:.3f} m, final drift {m['final_drift_m']:.3f} m, "
+          f"final yaw offset {m['yaw_offset_deg']:.2f} deg, APE RMSE {m['ape_rmse_m']:.3f} m")
+    return m
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(prog="python -m ladfn_sumo.run", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("scenario", type=Path)
-    parser.add_argument("--out", type=Path, default=Path("results/run"))
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args(argv)
-    from ladfn_sumo.errors import LadfnError
-    from ladfn_sumo.evaluation.preview import write_preview
-
+    args = parse_args(argv)
     try:
-        print(write_preview(args.scenario, args.out / "preview.png", 3.0, args.seed, 45.0))
+        run(args)
     except LadfnError as err:
-        sys.exit(f"error: {err}")
+        print(f"error: {err}", file=sys.stderr)
+        sys.exit(2)
 
 
 if __name__ == "__main__":

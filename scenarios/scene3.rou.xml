@@ -6,11 +6,11 @@
     <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
     <vType id="van" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
     <route id="main" edges="main"/>
-    <vehicle id="ego" type="ego_car" route="main" depart="0" departPos="30" departLane="1" departSpeed="8">
+    <vehicle id="ego" type="ego_car" route="main" depart="0" departPos="30" departLane="1" departSpeed="0">
         <param key="ladfn.ego" value="true"/>
         <param key="ladfn.run_length" value="200"/>
         <param key="ladfn.speed" value="8"/>
     </vehicle>
-    <vehicle id="van" type="van" route="main" depart="0" departPos="35" departLane="2" departSpeed="8"/>
-    <vehicle id="car" type="car" route="main" depart="0" departPos="44" departLane="0" departSpeed="8"/>
+    <vehicle id="van" type="van" route="main" depart="0" departPos="35" departLane="2" departSpeed="0"/>
+    <vehicle id="car" type="car" route="main" depart="0" departPos="44" departLane="0" departSpeed="0"/>
 </routes>

@@ -94,3 +94,43 @@ def preview(path, layout: Layout, vehicles: Sequence[VehicleBox], ego_id: str,
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)
+
+
+def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Sequence[float]) -> None:
+    """The paper's Fig. 5: a row per scene; average drift, final drift and final yaw offset;
+    bars grouped by method, one per LIDAR range, error bars over seeds, hatched where any
+    run of the group ended in a collision. Writes ``path`` (PNG) and the same as PDF."""
+    from pathlib import Path
+
+    scenes = sorted({key[0] for key in summary})
+    metrics = [("avg_drift_m", "average drift [m]"), ("final_drift_m", "final drift [m]"), ("yaw_offset_deg", "final yaw offset [deg]")]
+    colours = ["#7b5ea7", "#3b75af", "#ef8636", "#519e3e", "#c53a32", "#8d6ab8"]
+    fig, axes = plt.subplots(len(scenes), 3, figsize=(13, 2.6 * len(scenes)), squeeze=False)
+    width = 0.8 / max(len(methods), 1)
+    for row, scene in enumerate(scenes):
+        for col, (metric, title) in enumerate(metrics):
+            ax = axes[row, col]
+            for k, method in enumerate(methods):
+                for j, rng in enumerate(ranges):
+                    cell = summary.get((scene, method, float(rng)))
+                    if cell is None:
+                        continue
+                    mean, std = cell[metric]
+                    ax.bar(j + (k - 0.5 * (len(methods) - 1)) * width, mean, width, yerr=std, capsize=2,
+                           color=colours[k % len(colours)], edgecolor="k", linewidth=0.4,
+                           hatch="///" if cell["collisions"] else None, label=method if (j == 0) else None)
+            ax.set_xticks(range(len(ranges)))
+            ax.set_xticklabels([f"{r:g} m" for r in ranges])
+            ax.grid(axis="y", alpha=0.3)
+            if row == 0:
+                ax.set_title(title)
+            if col == 0:
+                ax.set_ylabel(scene)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    handles.append(plt.Rectangle((0, 0), 1, 1, facecolor="white", edgecolor="k", hatch="///"))
+    labels.append("a run collided")
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(path, dpi=130)
+    fig.savefig(Path(path).with_suffix(".pdf"))
+    plt.close(fig)

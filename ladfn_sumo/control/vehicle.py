@@ -1,0 +1,45 @@
+"""The ego's kinematic bicycle (reference point: the box centre, half the wheelbase
+from each axle) and its speed controller."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from ladfn_sumo.simulation.vehicles import wrap_angle
+
+
+class SpeedConfig(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    gain: float = Field(1.0, gt=0.0)  # [1/s] acceleration per m/s of speed error
+    max_accel: float = Field(2.5, gt=0.0)  # [m/s^2]
+    max_decel: float = Field(5.0, gt=0.0)  # [m/s^2]
+
+
+def speed_command(config: SpeedConfig, speed: float, target: float) -> float:
+    """Acceleration [m/s^2] towards ``target`` [m/s]."""
+    return max(-config.max_decel, min(config.max_accel, config.gain * (target - speed)))
+
+
+@dataclass(frozen=True)
+class BicycleState:
+    x: float  # [m] box centre
+    y: float  # [m]
+    yaw: float  # [rad]
+    speed: float  # [m/s]
+
+
+def bicycle_step(state: BicycleState, steer: float, accel: float, dt: float, wheelbase: float) -> BicycleState:
+    """Kinematic bicycle, centre-of-gravity form: slip angle beta = atan(tan(delta) / 2)."""
+    beta = math.atan(0.5 * math.tan(steer))
+    speed = max(0.0, state.speed + accel * dt)
+    mean = 0.5 * (state.speed + speed)
+    return BicycleState(
+        x=state.x + mean * math.cos(state.yaw + beta) * dt,
+        y=state.y + mean * math.sin(state.yaw + beta) * dt,
+        yaw=wrap_angle(state.yaw + mean / (0.5 * wheelbase) * math.sin(beta) * dt),
+        speed=speed,
+    )

@@ -1,0 +1,94 @@
+"""The results folder of a run: effective config, trajectories, metrics, plots, map.
+
+Everything is written into a hidden staging folder beside ``out`` first and moved into
+place only when all of it exists, ``metrics.json`` last: a run that fails leaves no
+half-written results, and an earlier run's files are replaced only by complete ones.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import open3d as o3d  # noqa: E402
+
+from ladfn_sumo.evaluation.outputs import tum_text  # noqa: E402
+from ladfn_sumo.evaluation.plots import draw_layout, _fill  # noqa: E402
+
+FILES = ("config.yaml", "gt.tum", "est.tum", "trajectory.png", "drift.png", "map.ply", "timing.json", "metrics.json")
+
+
+def write_results(out: Path, result, config_text: str) -> Path:
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}."))
+    try:
+        (stage / "config.yaml").write_text(config_text)
+        (stage / "gt.tum").write_text(tum_text(result.times, result.gt))
+        (stage / "est.tum").write_text(tum_text(result.times, result.est))
+        trajectory_plot(stage / "trajectory.png", result)
+        drift_plot(stage / "drift.png", result)
+        cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(result.map_points))
+        o3d.io.write_point_cloud(str(stage / "map.ply"), cloud)
+        (stage / "timing.json").write_text(json.dumps({k: round(v, 4) for k, v in result.timing.items()}, indent=2) + "\n")
+        (stage / "metrics.json").write_text(json.dumps(result.metrics, indent=2, sort_keys=True) + "\n")
+        out.mkdir(exist_ok=True)
+        for name in FILES:  # metrics.json last: its presence means the folder is complete
+            os.replace(stage / name, out / name)
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+    return out
+
+
+def trajectory_plot(path: Path, result) -> None:
+    """Estimated vs true ego path over the world's top view; feature-rich structure in
+    green (as the paper's Fig. 6), traffic tracks in orange."""
+    fig, ax = plt.subplots(figsize=(12, 5.5))
+    layout = result.layout
+    draw_layout(ax, layout, structure_colour="#8fd18b")
+    for area in layout.vegetation:
+        _fill(ax, area, facecolor="#8fd18b", edgecolor="none", alpha=0.5, zorder=0)
+    for track in result.traffic.values():
+        xy = np.asarray(track)
+        ax.plot(xy[:, 0], xy[:, 1], color="#ff9f1c", lw=1.0, alpha=0.8, zorder=2)
+    ax.plot(result.gt_xy[:, 0], result.gt_xy[:, 1], color="k", lw=1.6, label="ground truth", zorder=3)
+    ax.plot(result.est_xy[:, 0], result.est_xy[:, 1], color="#d62728", lw=1.4, label="odometry estimate", zorder=4)
+    both = np.vstack([result.gt_xy, result.est_xy])
+    low, high = both.min(axis=0) - 25, both.max(axis=0) + 25
+    ax.set_xlim(low[0], high[0])
+    ax.set_ylim(low[1], high[1])
+    ax.set_aspect("equal")
+    m = result.metrics
+    ax.set_title(f"{m['scene']} — {m['method']}{' + F' if m['filter'] else ''}, {m['odometry']}, "
+                 f"{m['lidar_range_m']:g} m LIDAR, seed {m['seed']}: avg drift {m['avg_drift_m']:.2f} m, "
+                 f"final {m['final_drift_m']:.2f} m, yaw {m['yaw_offset_deg']:.2f}°, end: {m['end_reason']}")
+    ax.plot([], [], color="#ff9f1c", label="traffic")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def drift_plot(path: Path, result) -> None:
+    from ladfn_sumo.loop import drift_profile
+
+    distance, drift = drift_profile(result)
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(distance, drift, color="#d62728")
+    ax.set_xlabel("distance travelled [m]")
+    ax.set_ylabel("xy drift [m]")
+    ax.grid(alpha=0.3)
+    ax.set_title("odometry drift over distance")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

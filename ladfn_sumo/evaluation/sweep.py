@@ -1,0 +1,152 @@
+"""The paper's comparison (§VI, Fig. 5): scenes x methods x LIDAR ranges x seeds.
+
+Each run is one closed-loop experiment in its own worker process (libsumo runs one
+simulation per process) writing its own results folder; a run whose ``metrics.json``
+exists is done, so a second invocation skips it (resumable). A crashed run is retried
+once, then reported. ``results.csv`` holds a row a run; the summary gives mean +- std
+over seeds and the LADFN / Vanilla Stanley ratios per scene and range.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+METHODS = {  # label -> (method, filter)
+    "Vanilla Stanley": ("stanley", False),
+    "Vanilla Stanley + F": ("stanley", True),
+    "LADFN": ("ladfn", False),
+    "LADFN + F": ("ladfn", True),
+}
+RANGES = (45.0, 50.0, 55.0)
+METRICS = ("avg_drift_m", "final_drift_m", "yaw_offset_deg")
+COLUMNS = ("scene", "label", "method", "filter", "lidar_range_m", "seed", "odometry", "avg_drift_m", "final_drift_m",
+           "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "end_reason", "duration_s")
+
+
+@dataclass(frozen=True)
+class Job:
+    scenario: str  # path of the .sumocfg
+    scene: str
+    label: str  # one of METHODS
+    lidar_range: float
+    seed: int
+    odometry: str
+
+    @property
+    def folder(self) -> str:
+        method, filtered = METHODS[self.label]
+        return f"{self.scene}/{self.odometry}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
+
+
+def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries) -> list[Job]:
+    return [Job(str(s), s.stem, label, float(r), seed, odo)
+            for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
+
+
+def run_job(job: Job, out: Path) -> dict:
+    """One closed-loop run into ``out / job.folder``; returns its metrics."""
+    from ladfn_sumo.config import dump_config, load_config
+    from ladfn_sumo.evaluation.report import write_results
+    from ladfn_sumo.loop import ClosedLoop
+    from ladfn_sumo.simulation.scenario import load_scenario
+
+    method, filtered = METHODS[job.label]
+    config = load_config(None, {"run": {"method": method, "filter": filtered, "seed": job.seed},
+                                "lidar": {"range": job.lidar_range}, "odometry": {"backend": job.odometry}})
+    result = ClosedLoop(load_scenario(job.scenario), config).run()
+    write_results(out / job.folder, result, dump_config(config))
+    return result.metrics
+
+
+def run_job_safely(job: Job, out: Path) -> tuple[Job, dict | None, str | None]:
+    """A worker's entry: (job, metrics) or (job, None, the error's last lines), tried twice."""
+    error = None
+    for _ in range(2):
+        try:
+            return job, run_job(job, out), None
+        except Exception:  # a crashed run is retried once, then reported
+            error = traceback.format_exc(limit=3)
+    return job, None, error
+
+
+def done(job: Job, out: Path) -> bool:
+    return (out / job.folder / "metrics.json").is_file()
+
+
+def collect(all_jobs: list[Job], out: Path) -> list[dict]:
+    rows = []
+    for job in all_jobs:
+        path = out / job.folder / "metrics.json"
+        if path.is_file():
+            m = json.loads(path.read_text())
+            rows.append({**{k: m.get(k) for k in COLUMNS}, "label": job.label, "scene": job.scene})
+    return rows
+
+
+def write_csv(rows: list[dict], path: Path) -> None:
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: row.get(k) for k in COLUMNS})
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    for row in rows:
+        for key in ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s"):
+            row[key] = float(row[key])
+        row["seed"] = int(row["seed"])
+        row["collision"] = str(row["collision"]).lower() == "true"
+        row["filter"] = str(row["filter"]).lower() == "true"
+    return rows
+
+
+def summarise(rows: list[dict]) -> dict:
+    """{(scene, label, range): {metric: (mean, std), "collisions": k, "runs": n}}."""
+    groups: dict[tuple, list[dict]] = {}
+    for row in rows:
+        groups.setdefault((row["scene"], row["label"], float(row["lidar_range_m"])), []).append(row)
+    summary = {}
+    for key, members in groups.items():
+        cell = {m: (float(np.mean([r[m] for r in members])), float(np.std([r[m] for r in members]))) for m in METRICS}
+        cell["collisions"] = sum(bool(r["collision"]) for r in members)
+        cell["runs"] = len(members)
+        summary[key] = cell
+    return summary
+
+
+def ratios(summary: dict) -> dict:
+    """{(scene, range, pair): {metric: Stanley mean / LADFN mean}} for the unfiltered and
+    the filtered pair: how many times LADFN reduces Vanilla Stanley's drift."""
+    out = {}
+    for (scene, label, rng), cell in summary.items():
+        if not label.startswith("LADFN"):
+            continue
+        base = summary.get((scene, label.replace("LADFN", "Vanilla Stanley"), rng))
+        if base is None:
+            continue
+        pair = "+F" if label.endswith("+ F") else "no filter"
+        out[(scene, rng, pair)] = {m: base[m][0] / max(cell[m][0], 1e-9) for m in ("avg_drift_m", "final_drift_m")}
+    return out
+
+
+def summary_markdown(summary: dict, ratio: dict) -> str:
+    lines = ["| scene | method | LIDAR range | avg drift [m] | final drift [m] | yaw offset [deg] | collisions |",
+             "|---|---|---|---|---|---|---|"]
+    for key in sorted(summary, key=lambda k: (k[0], list(METHODS).index(k[1]), k[2])):
+        cell = summary[key]
+        values = " | ".join(f"{cell[m][0]:.2f} ± {cell[m][1]:.2f}" for m in METRICS)
+        lines.append(f"| {key[0]} | {key[1]} | {key[2]:g} m | {values} | {cell['collisions']}/{cell['runs']} |")
+    lines += ["", "| scene | LIDAR range | pair | Stanley / LADFN avg drift | Stanley / LADFN final drift |", "|---|---|---|---|---|"]
+    for (scene, rng, pair) in sorted(ratio):
+        r = ratio[(scene, rng, pair)]
+        lines.append(f"| {scene} | {rng:g} m | {pair} | {r['avg_drift_m']:.2f}x | {r['final_drift_m']:.2f}x |")
+    return "\n".join(lines) + "\n"

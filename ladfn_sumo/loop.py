@@ -1,0 +1,256 @@
+"""The closed loop: SUMO + world + LIDAR -> odometry -> (planner) -> spline + Stanley ->
+bicycle -> SUMO, one 0.1 s tick at a time.
+
+The controllers see only the *estimated* pose (the odometry's, mapped into the world
+through the known start pose); the bicycle moves the true ego in SUMO. Collisions (true
+ego box against the traffic boxes) and road departure (true centre beyond a road edge)
+are judged on the truth. The ego starts from rest, as a LIDAR odometry must.
+
+Methods: ``stanley`` (Vanilla Stanley: its start lane's centre at the speed of the
+traffic within ``traffic_radius``, the cruise speed when none) and ``ladfn`` (the PPO
+planner's waypoints, replanned every ``replan_every`` seconds). ``filter`` is "+F".
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from shapely.geometry import Polygon
+
+from ladfn_sumo.config import RunConfig
+from ladfn_sumo.control.spline import ArcSpline
+from ladfn_sumo.control.stanley import StanleyController
+from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
+from ladfn_sumo.cosim import CoSimulation
+from ladfn_sumo.errors import ScenarioError
+from ladfn_sumo.evaluation.metrics import drift_metrics, drift_over_time, path_length
+from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
+from ladfn_sumo.odometry import features
+from ladfn_sumo.odometry.base import make_odometry
+from ladfn_sumo.odometry.filtering import drop_vehicles
+from ladfn_sumo.planning.mdp import PlannerState
+from ladfn_sumo.simulation.scenario import Scenario
+from ladfn_sumo.simulation.vehicles import VehicleBox
+
+MAP_VOXEL = 0.3  # [m] the accumulated map's resolution
+MAP_EVERY = 5  # ticks between sweeps added to the map
+
+
+@dataclass
+class RunResult:
+    metrics: dict
+    times: np.ndarray  # (n,) [s]
+    gt: np.ndarray  # (n, 4, 4) sensor poses, odometry frame
+    est: np.ndarray  # (n, 4, 4)
+    gt_xy: np.ndarray  # (n, 2) true ego centre, world
+    est_xy: np.ndarray  # (n, 2) estimated ego centre, world
+    traffic: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
+    map_points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    timing: dict[str, float] = field(default_factory=dict)  # [s] per stage
+    layout: object = None
+    ego_id: str = ""
+
+
+class ClosedLoop:
+    def __init__(self, scenario: Scenario, config: RunConfig) -> None:
+        self.scenario = scenario
+        self.config = config
+        self.sim = CoSimulation(scenario, config.run.seed, config.world, config.casting, config.lidar, config.sumo)
+        self.odometry = make_odometry(config.odometry, config.lidar)
+        self.stanley = StanleyController(config.stanley)
+        self.planner = None
+        if config.run.method == "ladfn":
+            from ladfn_sumo.planning.planner import Planner
+
+            self.planner = Planner(config.planner)
+
+    def run(self, progress=None) -> RunResult:
+        try:
+            return self._run(progress)
+        finally:
+            self.sim.close()
+
+    def _run(self, progress) -> RunResult:
+        cfg, sim = self.config, self.sim
+        box = sim.start()
+        frame = sim.frame
+        s0, y0 = frame.to_frenet(np.array([[box.x, box.y]]))[0]
+        goal = self._goal(s0)
+        dt = cfg.sumo.step_length
+        timeout = cfg.run.timeout or (goal - s0) / 2.0 + 30.0
+        true = BicycleState(box.x, box.y, box.yaw, 0.0)
+        mount = sim.lidar.mount()
+        start_sensor = None  # the first sweep's pose: the odometry frame's identity
+        lane_y = min(frame.section(s0).lane_centres, key=lambda c: abs(c - y0))
+        path = self._lane_path(s0, goal, lane_y) if self.planner is None else None
+        est = np.eye(4)
+        est_box = (box.x, box.y, box.yaw)
+        y_c, next_plan, target_speed = 0.0, 0.0, self.scenario.cruise_speed
+        record = _Recorder()
+        timing = sim.timing
+        end_reason, teleported, t = "timeout", set(), 0.0
+        while True:
+            clock = time.perf_counter()
+            traffic = sim.bridge.traffic() if t > 0 else ()
+            if self.planner is not None and t >= next_plan:
+                path, target_speed = self._ladfn_path(est_box, (true.x, true.y, true.yaw), traffic, y_c)
+                next_plan = t + cfg.planner.replan_every
+            elif self.planner is None:
+                target_speed = self._traffic_speed(true, traffic)
+            clock = _lap(timing, "planner", clock)
+            steer = self.stanley.steer(*est_box, true.speed, path)
+            accel = speed_command(cfg.speed, true.speed, target_speed)
+            true = bicycle_step(true, steer, accel, dt, cfg.stanley.wheelbase)
+            clock = _lap(timing, "control", clock)
+            tick = sim.tick((true.x, true.y, true.yaw))
+            t += dt
+            teleported.update(tick.events.teleported)
+            scan = drop_vehicles(tick.scan) if cfg.run.filter else tick.scan
+            clock = time.perf_counter()
+            found = features.extract(scan.points, scan.ring)
+            clock = _lap(timing, "features", clock)
+            est = self.odometry.register(scan.points, scan.time, scan.ring, found=found)
+            clock = _lap(timing, "odometry", clock)
+            if start_sensor is None:
+                start_sensor = sim.sensor_pose((true.x, true.y, true.yaw))
+            world_sensor = start_sensor @ est
+            est_pose = world_sensor @ invert(mount)
+            est_box = (float(est_pose[0, 3]), float(est_pose[1, 3]), yaw_of(est_pose))
+            edges = transform_points(world_sensor, scan.points[found.less_sharp])
+            y_c = features.feature_centroid(frame.to_frenet(edges[:, :2])[:, 1], cfg.run.yc_scale) if len(edges) else 0.0
+            record.add(t, invert(start_sensor) @ sim.sensor_pose((true.x, true.y, true.yaw)), est, (true.x, true.y),
+                       est_box[:2], tick.traffic)
+            if record.count % MAP_EVERY == 1:
+                record.map_add(transform_points(world_sensor, scan.points))
+            _lap(timing, "record", clock)
+            s_true, y_true = frame.to_frenet(np.array([[true.x, true.y]]))[0]
+            if progress is not None:
+                progress(min(s_true - s0, goal - s0), goal - s0)
+            if tick.events.ego_removed:
+                end_reason = "sumo: ego removed"
+                break
+            if _collides((true.x, true.y, true.yaw), box, tick.traffic):
+                end_reason = "collision"
+                break
+            section = frame.section(s_true)
+            if not section.edge_right <= y_true <= section.edge_left:
+                end_reason = "road departure"
+                break
+            if s_true >= goal:
+                end_reason = "goal"
+                break
+            if t >= timeout:
+                break
+        return record.result(self, end_reason, sorted(teleported), dict(timing), t)
+
+    def _goal(self, s0: float) -> float:
+        frame, margin = self.sim.frame, self.config.run.goal_margin
+        run_length = self.scenario.run_length or frame.length - s0 - margin
+        if s0 + run_length + margin > frame.length:
+            raise ScenarioError(self.scenario.config_path, f"the ego's route is {frame.length - s0:.0f} m long from its "
+                                f"start; it needs ladfn.run_length ({run_length:g} m) + {margin:g} m")
+        return s0 + run_length
+
+    def _lane_path(self, s0: float, goal: float, lane_y: float) -> ArcSpline:
+        s = np.arange(s0 - 5.0, goal + self.config.run.goal_margin, 2.0)
+        return ArcSpline(self.sim.frame.to_world(np.column_stack([s, np.full_like(s, lane_y)])))
+
+    def _traffic_speed(self, true: BicycleState, traffic: tuple[VehicleBox, ...]) -> float:
+        near = [v.speed for v in traffic if math.hypot(v.x - true.x, v.y - true.y) <= self.config.run.traffic_radius]
+        return float(np.mean(near)) if near else self.scenario.cruise_speed
+
+    def _ladfn_path(self, est_box, true_box, traffic, y_c) -> tuple[ArcSpline, float]:
+        """Waypoints from the planner, on the estimated pose; traffic as the sensor sees it
+        (relative to the true ego) placed around the estimated ego."""
+        frame, pc = self.sim.frame, self.config.planner
+        (x_e, y_e), = frame.to_frenet(np.array([est_box[:2]]))
+        section = frame.section(x_e)
+        cars = []
+        placed = planar_pose(*est_box) @ invert(planar_pose(*true_box))  # world seen from the estimate
+        for v in traffic:
+            p = placed @ np.array([v.x, v.y, 0.0, 1.0])
+            (xv, yv), = frame.to_frenet(p[None, :2])
+            if abs(xv - x_e) < 60.0:
+                cars.append((xv - x_e, yv, v.speed * pc.step_duration))
+        state = PlannerState(0.0, float(y_e), float(y_c), section.edge_left, section.edge_right,
+                             np.array(cars, dtype=float).reshape(-1, 3))
+        waypoints = self.planner.plan(state)
+        world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
+        world[0] = est_box[:2]
+        self.stanley.reset()
+        speed = float(waypoints[1, 0] - waypoints[0, 0]) / pc.step_duration
+        return ArcSpline(world), speed
+
+
+def _lap(timing: dict, stage: str, since: float) -> float:
+    now = time.perf_counter()
+    timing[stage] += now - since
+    return now
+
+
+def _footprint(x: float, y: float, yaw: float, length: float, width: float) -> Polygon:
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = [(dx * length / 2, dy * width / 2) for dx, dy in ((1, 1), (1, -1), (-1, -1), (-1, 1))]
+    return Polygon([(x + c * a - s * b, y + s * a + c * b) for a, b in corners])
+
+
+def _collides(pose, ego: VehicleBox, traffic) -> bool:
+    mine = _footprint(*pose, ego.length, ego.width)
+    return any(mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width)) for v in traffic)
+
+
+class _Recorder:
+    def __init__(self) -> None:
+        self.times, self.gt, self.est, self.gt_xy, self.est_xy = [], [], [], [], []
+        self.traffic: dict[str, list[tuple[float, float]]] = {}
+        self._map: list[np.ndarray] = []
+
+    @property
+    def count(self) -> int:
+        return len(self.times)
+
+    def add(self, t, gt, est, gt_xy, est_xy, traffic) -> None:
+        self.times.append(t)
+        self.gt.append(gt)
+        self.est.append(est.copy())
+        self.gt_xy.append(gt_xy)
+        self.est_xy.append(est_xy)
+        for v in traffic:
+            self.traffic.setdefault(v.id, []).append((v.x, v.y))
+
+    def map_add(self, points: np.ndarray) -> None:
+        keys = np.floor(points / MAP_VOXEL).astype(np.int64)
+        _, first = np.unique(keys, axis=0, return_index=True)
+        self._map.append(points[first])
+
+    def result(self, loop: ClosedLoop, end_reason: str, teleported: list[str], timing: dict, duration: float) -> RunResult:
+        cfg = loop.config
+        gt, est = np.asarray(self.gt), np.asarray(self.est)
+        metrics = drift_metrics(gt, est).as_dict()
+        metrics.update({
+            "collision": end_reason == "collision",
+            "end_reason": end_reason,
+            "method": cfg.run.method,
+            "filter": cfg.run.filter,
+            "odometry": cfg.odometry.backend,
+            "lidar_range_m": cfg.lidar.range,
+            "seed": cfg.run.seed,
+            "scene": loop.scenario.name,
+            "duration_s": round(duration, 3),
+            "ticks": len(self.times),
+            "teleported": teleported,
+        })
+        points = np.vstack(self._map) if self._map else np.zeros((0, 3))
+        if len(points):
+            keys = np.floor(points / MAP_VOXEL).astype(np.int64)
+            points = points[np.unique(keys, axis=0, return_index=True)[1]]
+        return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
+                         self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id)
+
+
+def drift_profile(result: RunResult) -> tuple[np.ndarray, np.ndarray]:
+    """Distance travelled [m] and xy drift [m] at each tick."""
+    return path_length(result.gt), drift_over_time(result.gt, result.est)

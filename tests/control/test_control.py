@@ -1,0 +1,65 @@
+"""Spline against scipy, Stanley convergence on a line and on a curve, the bicycle."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.interpolate import CubicSpline
+
+from ladfn_sumo.control.spline import ArcSpline
+from ladfn_sumo.control.stanley import StanleyConfig, StanleyController
+from ladfn_sumo.control.vehicle import BicycleState, SpeedConfig, bicycle_step, speed_command
+
+
+def test_spline_agrees_with_scipy_and_a_circle():
+    t = np.linspace(0, math.pi / 2, 12)
+    points = np.column_stack([50 * np.sin(t), 50 - 50 * np.cos(t)])
+    spline = ArcSpline(points)
+    chord = np.r_[0, np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))]
+    reference = CubicSpline(chord, points[:, 0], bc_type="natural")
+    s = np.linspace(0, spline.length, 50)
+    np.testing.assert_allclose(spline.position(s)[:, 0], reference(s), atol=1e-9)
+    np.testing.assert_allclose(spline.position(chord), points, atol=1e-9)
+    middle = s[10:40]
+    assert spline.length == pytest.approx(50 * math.pi / 2, rel=2e-3)
+    np.testing.assert_allclose(spline.curvature(middle), 1 / 50, rtol=0.05)
+    heading = spline.yaw(middle)
+    arc_angle = np.arcsin(np.clip(spline.position(middle)[:, 0] / 50, -1, 1))
+    np.testing.assert_allclose(heading, arc_angle, atol=0.01)
+
+
+def _drive(path: ArcSpline, start: BicycleState, seconds: float, speed: float = 8.0) -> list[float]:
+    config = StanleyConfig()
+    stanley = StanleyController(config)
+    state, errors = start, []
+    for _ in range(int(seconds / 0.1)):
+        steer = stanley.steer(state.x, state.y, state.yaw, state.speed, path)
+        state = bicycle_step(state, steer, speed_command(SpeedConfig(), state.speed, speed), 0.1, config.wheelbase)
+        s = np.linspace(0, path.length, 4000)
+        errors.append(float(np.min(np.linalg.norm(path.position(s) - (state.x, state.y), axis=1))))
+    return errors
+
+
+def test_stanley_converges_on_a_straight_line():
+    path = ArcSpline(np.column_stack([np.linspace(0, 300, 31), np.zeros(31)]))
+    errors = _drive(path, BicycleState(0.0, 2.0, 0.3, 5.0), 20.0)
+    assert errors[0] > 1.5
+    assert max(errors[-50:]) < 0.05
+
+
+def test_stanley_converges_on_a_curve():
+    t = np.linspace(0, math.pi, 60)
+    path = ArcSpline(np.column_stack([60 * np.sin(t), 60 - 60 * np.cos(t)]))
+    errors = _drive(path, BicycleState(0.0, -1.5, 0.0, 6.0), 18.0, speed=6.0)
+    assert max(errors[-60:]) < 0.15
+
+
+def test_bicycle_goes_straight_and_turns_left_for_positive_steer():
+    state = BicycleState(0.0, 0.0, 0.0, 10.0)
+    straight = bicycle_step(state, 0.0, 0.0, 0.1, 2.7)
+    assert (straight.x, straight.y, straight.yaw) == pytest.approx((1.0, 0.0, 0.0))
+    left = bicycle_step(state, 0.2, 0.0, 0.1, 2.7)
+    assert left.y > 0 and left.yaw > 0
+    assert speed_command(SpeedConfig(), 0.0, 100.0) == SpeedConfig().max_accel

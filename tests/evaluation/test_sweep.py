@@ -1,0 +1,67 @@
+"""The comparison sweep: aggregation on a hand-made results.csv, the figure writer,
+resume logic, and a --quick sweep end to end on a tiny scene."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, routes, straight_network, write_sumocfg
+from ladfn_sumo.evaluation import sweep
+from ladfn_sumo.evaluation.plots import comparison_figure
+
+
+def _rows():
+    rows = []
+    for seed, (stanley, ladfn) in enumerate([(2.0, 1.0), (4.0, 1.0), (3.0, 1.0)]):
+        for label, value, collided in (("Vanilla Stanley + F", stanley, seed == 0), ("LADFN + F", ladfn, False)):
+            method, filtered = sweep.METHODS[label]
+            rows.append({"scene": "sceneX", "label": label, "method": method, "filter": filtered, "lidar_range_m": 45.0,
+                         "seed": seed, "odometry": "loam", "avg_drift_m": value, "final_drift_m": 2 * value,
+                         "yaw_offset_deg": 0.5 * value, "ape_rmse_m": value, "distance_m": 100.0,
+                         "collision": collided, "end_reason": "collision" if collided else "goal", "duration_s": 12.0})
+    return rows
+
+
+def test_aggregation_means_stds_and_ratios(tmp_path):
+    sweep.write_csv(_rows(), tmp_path / "results.csv")
+    rows = sweep.read_csv(tmp_path / "results.csv")
+    summary = sweep.summarise(rows)
+    stanley = summary[("sceneX", "Vanilla Stanley + F", 45.0)]
+    assert stanley["avg_drift_m"] == pytest.approx((3.0, (2 / 3) ** 0.5))
+    assert stanley["collisions"] == 1 and stanley["runs"] == 3
+    ratio = sweep.ratios(summary)[("sceneX", 45.0, "+F")]
+    assert ratio["avg_drift_m"] == pytest.approx(3.0) and ratio["final_drift_m"] == pytest.approx(3.0)
+    table = sweep.summary_markdown(summary, sweep.ratios(summary))
+    assert "| sceneX | Vanilla Stanley + F | 45 m | 3.00 ± 0.82" in table and "| 3.00x |" in table
+
+
+def test_figure_writer_makes_png_and_pdf(tmp_path):
+    summary = sweep.summarise(_rows())
+    comparison_figure(tmp_path / "fig.png", summary, ["Vanilla Stanley + F", "LADFN + F"], [45.0, 50.0])
+    assert (tmp_path / "fig.png").stat().st_size > 10_000 and (tmp_path / "fig.pdf").is_file()
+
+
+def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
+    straight_network(tmp_path, length=120.0)
+    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" departSpeed="0"/>',
+           run_length=30.0)
+    scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", name="tiny")
+    out = tmp_path / "sweep"
+    command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--quick", "--scenes", str(scene),
+               "--out", str(out), "--jobs", "2"]
+    first = subprocess.run(command, capture_output=True, text=True)
+    assert first.returncode == 0, first.stderr[-2000:]
+    assert "2 runs, 0 already done, 2 to run" in first.stdout
+    with open(out / "results.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert {r["label"] for r in rows} == {"Vanilla Stanley + F", "LADFN + F"}
+    assert all(r["end_reason"] == "goal" for r in rows)
+    assert (out / "comparison.png").is_file() and "Stanley / LADFN" in (out / "summary.md").read_text()
+    stamps = {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
+    second = subprocess.run(command, capture_output=True, text=True)
+    assert second.returncode == 0 and "2 runs, 2 already done, 0 to run" in second.stdout
+    assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}

@@ -1,0 +1,106 @@
+"""End-to-end closed-loop runs on tiny scenes: every file written, sane metrics,
+determinism, collisions reported, bad input refused in one sentence."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, routes, straight_network, write_sumocfg
+from ladfn_sumo.evaluation.outputs import read_tum
+from ladfn_sumo.evaluation.report import FILES
+from ladfn_sumo.run import main as run_main
+
+
+@pytest.fixture
+def short_scene(tmp_path):
+    """A 140 m road with buildings on the left (procedural dressing off), 40 m to drive,
+    a car alongside."""
+    straight_network(tmp_path, length=140.0)
+    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="24" departLane="0" departSpeed="0"/>',
+           run_length=40.0)
+    (tmp_path / "p.poly.xml").write_text(
+        '<additional>'
+        + "".join(f'<poly id="b{k}" type="building" shape="{x},10 {x + 12},10 {x + 12},22 {x},22">'
+                  f'<param key="height" value="{10 + 3 * k}"/></poly>' for k, x in enumerate(range(0, 130, 18)))
+        + "</additional>")
+    return write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", "p.poly.xml")
+
+
+def _run(cfg, out, *flags):
+    run_main([str(cfg), "--out", str(out), "--quiet", *flags])
+    return json.loads((out / "metrics.json").read_text())
+
+
+@pytest.mark.parametrize("method", ["stanley", "ladfn"])
+def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, method):
+    out = tmp_path / f"out_{method}"
+    m = _run(short_scene, out, "--method", method)
+    assert sorted(p.name for p in out.iterdir()) == sorted(FILES)
+    for key in ("avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "odometry",
+                "filter", "lidar_range_m", "seed", "method", "scene", "end_reason"):
+        assert key in m
+    assert m["end_reason"] == "goal" and not m["collision"]
+    assert 38.0 < m["distance_m"] < 50.0
+    assert 0.0 <= m["avg_drift_m"] < 1.0 and 0.0 <= m["final_drift_m"] < 1.5
+    assert m["method"] == method and m["odometry"] == "loam" and m["lidar_range_m"] == 45.0
+    times, gt = read_tum(out / "gt.tum")
+    _, est = read_tum(out / "est.tum")
+    assert len(times) == len(est) == m["ticks"]
+    np.testing.assert_allclose(gt[0], np.eye(4), atol=1e-9)
+    np.testing.assert_allclose(est[0], np.eye(4), atol=1e-9)
+
+
+def test_same_seed_twice_gives_identical_metrics(short_scene, tmp_path):
+    first = _run(short_scene, tmp_path / "a", "--method", "stanley", "--filter", "--seed", "4")
+    second = _run(short_scene, tmp_path / "b", "--method", "stanley", "--filter", "--seed", "4")
+    assert first == second
+    assert first["filter"] is True and first["seed"] == 4
+
+
+def test_a_car_that_cannot_brake_ends_the_run_with_a_collision(tmp_path):
+    """A fast car behind the ego in its lane whose brakes cannot stop it in time."""
+    straight_network(tmp_path, length=160.0)
+    routes(tmp_path, '<vType id="no_brakes" length="4.5" width="1.8" height="1.5" maxSpeed="15" decel="0.3" '
+                     'emergencyDecel="0.3" sigma="0"/>'
+                     '<vehicle id="rammer" type="no_brakes" route="r" depart="0" departPos="2" departLane="1" '
+                     'departSpeed="15" insertionChecks="none"/>', run_length=60.0)
+    m = _run(write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml"), tmp_path / "out", "--method", "stanley")
+    assert m["end_reason"] == "collision" and m["collision"] is True
+    assert m["distance_m"] < 40.0
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "ladfn_sumo.run", *map(str, args)], capture_output=True, text=True, cwd=ROOT)
+
+
+def test_bad_input_stops_with_one_clear_line_and_keeps_earlier_results(short_scene, tmp_path):
+    out = tmp_path / "kept"
+    out.mkdir()
+    (out / "metrics.json").write_text('{"earlier": true}')
+    for args, expected in [
+        ((tmp_path / "missing.sumocfg",), "missing.sumocfg: scenario file not found"),
+        ((short_scene, "--lidar-range", "-5"), "lidar.range"),
+        ((short_scene, "--config", tmp_path / "nope.yaml"), "nope.yaml: config file not found"),
+    ]:
+        done = _cli(*args, "--out", out, "--quiet")
+        assert done.returncode == 2, done.stderr
+        assert expected in done.stderr and "Traceback" not in done.stderr
+        assert done.stderr.strip().count("\n") == 0
+    assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+
+
+def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("lidar:\n  rnage: 50\n")
+    done = _cli(short_scene, "--config", bad, "--quiet", "--out", tmp_path / "x")
+    assert done.returncode == 2 and "lidar.rnage" in done.stderr
+
+
+def test_help_has_examples():
+    done = _cli("--help")
+    assert done.returncode == 0 and "examples:" in done.stdout and "--lidar-range" in done.stdout

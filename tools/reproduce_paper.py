@@ -1,0 +1,111 @@
+#!/usr/bin/env python
+"""Reproduce the paper's comparison (Fig. 5): every scene x {Vanilla Stanley, Vanilla
+Stanley + F, LADFN, LADFN + F} x LIDAR ranges {45, 50, 55} m x seeds.
+
+    python tools/reproduce_paper.py                 # the full default sweep -> results/paper/
+    python tools/reproduce_paper.py --quick         # scene 3 (or --scenes), Stanley + F and LADFN + F, 45 m, 1 seed
+    python tools/reproduce_paper.py --jobs 2 --seeds 3 --odometry loam kiss
+    python tools/reproduce_paper.py --backend ray   # the same runs as Ray tasks (pip install ray)
+
+Each run writes its own folder under OUT; finished runs are skipped, so an interrupted
+sweep resumes where it stopped. Writes OUT/results.csv (a row a run), OUT/summary.md
+(mean +- std over seeds, LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from ladfn_sumo.evaluation import sweep  # noqa: E402
+from ladfn_sumo.evaluation.plots import comparison_figure  # noqa: E402
+
+
+def parse(argv=None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--scenes", nargs="+", type=Path, default=None, help="default: scenarios/scene1..5")
+    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--ranges", nargs="+", type=float, default=list(sweep.RANGES))
+    parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
+    parser.add_argument("--odometry", nargs="+", default=["loam"], choices=["loam", "kiss"])
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
+    parser.add_argument("--backend", choices=["local", "ray"], default="local")
+    parser.add_argument("--out", type=Path, default=ROOT / "results" / "paper")
+    parser.add_argument("--quick", action="store_true", help="a small subset, for a smoke check")
+    args = parser.parse_args(argv)
+    if args.quick:
+        args.scenes = args.scenes or [ROOT / "scenarios" / "scene3.sumocfg"]
+        args.methods, args.ranges, args.seeds = ["Vanilla Stanley + F", "LADFN + F"], [45.0], 1
+    args.scenes = args.scenes or sorted((ROOT / "scenarios").glob("scene*.sumocfg"))
+    return args
+
+
+def execute(todo, out: Path, jobs: int, backend: str, report) -> list:
+    if backend == "ray":
+        try:
+            import ray
+        except ImportError:
+            sys.exit("error: --backend ray needs Ray: pip install 'ladfn_sumo[ray]'")
+        ray.init(ignore_reinit_error=True)
+        remote = ray.remote(num_cpus=1, max_calls=1)(sweep.run_job_safely)
+        pending = [remote.remote(job, out) for job in todo]
+        results = []
+        while pending:
+            ready, pending = ray.wait(pending)
+            for result in ray.get(ready):
+                results.append(result)
+                report(result)
+        return results
+    results = []
+    with ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1) as pool:  # a fresh process per run
+        for future in as_completed([pool.submit(sweep.run_job_safely, job, out) for job in todo]):
+            results.append(future.result())
+            report(results[-1])
+    return results
+
+
+def main(argv=None) -> None:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    args = parse(argv)
+    all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry)
+    todo = [job for job in all_jobs if not sweep.done(job, args.out)]
+    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {args.jobs} workers")
+    start, failed = time.perf_counter(), []
+    with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
+        task = bar.add_task("runs", total=len(todo))
+
+        def report(result) -> None:
+            job, metrics, error = result
+            if metrics is None:
+                failed.append((job, error))
+            bar.advance(task)
+
+        execute(todo, args.out, args.jobs, args.backend, report)
+    wall = time.perf_counter() - start
+    rows = sweep.collect(all_jobs, args.out)
+    args.out.mkdir(parents=True, exist_ok=True)
+    sweep.write_csv(rows, args.out / "results.csv")
+    rows = sweep.read_csv(args.out / "results.csv")
+    summary = sweep.summarise(rows)
+    ratio = sweep.ratios(summary)
+    (args.out / "summary.md").write_text(sweep.summary_markdown(summary, ratio))
+    if rows:
+        comparison_figure(args.out / "comparison.png", summary, [m for m in sweep.METHODS if m in args.methods],
+                          args.ranges)
+    print(f"{len(rows)} runs in {args.out / 'results.csv'}; this invocation took {wall / 60:.1f} min")
+    print((args.out / "summary.md").read_text())
+    for job, error in failed:
+        print(f"FAILED twice: {job.folder}\n{error}", file=sys.stderr)
+    if failed:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
