@@ -94,6 +94,8 @@ class WaypointEnv(AbstractEnv):
             "lane_width": 3.5,  # [m]
             "traffic_speed": [4.0, 11.0],  # [m/s]
             "traffic_spread": [-20.0, 30.0],  # [m] where traffic starts, relative to the ego
+            "ego_in_lane": 0.0,  # chance the ego starts on a lane centre (else anywhere across)
+            "same_lane": 0.0,  # chance the first vehicle starts in the ego's lane
             "reward": {},  # overrides of RewardConfig
             "screen_width": 900,
             "screen_height": 250,
@@ -132,6 +134,8 @@ class WaypointEnv(AbstractEnv):
         half = 0.5 * lanes * self.config["lane_width"]
         margin = RewardConfig(**self.config["reward"]).edge_margin
         y_e = float(rng.uniform(-half + margin, half - margin))
+        if rng.uniform() < self.config["ego_in_lane"]:
+            y_e = -half + (int(rng.integers(lanes)) + 0.5) * self.config["lane_width"] + float(rng.uniform(-0.3, 0.3))
         roll = rng.uniform()
         if roll < 0.3:
             y_c = float(rng.choice([-1, 1]) * rng.uniform(0.7, 1.0))
@@ -146,8 +150,9 @@ class WaypointEnv(AbstractEnv):
         count = int(rng.integers(0, self.config["max_traffic"] + 1))
         low, high = (v * self.config["step_duration"] for v in self.config["traffic_speed"])
         cars = []
+        own = int(np.clip((y_e + half) // self.config["lane_width"], 0, lanes - 1))
         while len(cars) < count:
-            lane = int(rng.integers(lanes))
+            lane = own if not cars and rng.uniform() < self.config["same_lane"] else int(rng.integers(lanes))
             car = (float(rng.uniform(*self.config["traffic_spread"])), -half + (lane + 0.5) * self.config["lane_width"],
                    float(rng.uniform(low, high)))
             if np.hypot(car[0], car[1] - y_e) > 5.0:

@@ -29,7 +29,7 @@ NET = [64, 64, 32, 32, 16, 16]  # the paper's hidden layers, actor and critic
 class TrainConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    timesteps: int = Field(600_000, ge=1)
+    timesteps: int = Field(800_000, ge=1)
     seed: int = 0
     envs: int = Field(4, ge=1)  # parallel environments (in-process: deterministic)
     learning_rate: float = Field(3e-4, gt=0.0)
@@ -43,8 +43,11 @@ class TrainConfig(BaseModel):
     eval_episodes: int = Field(200, ge=1)  # seeded states, disjoint from the final evaluation
     final_episodes: int = Field(1000, ge=1)  # on the environment's default initial states
     # Training states: traffic starts closer to the ego than in the evaluation's default
-    # states, so the rarer close encounters are practised often enough.
-    env_config: dict = {"traffic_spread": [-15.0, 25.0]}
+    # states, the ego often on a lane centre and the first vehicle often in its lane, so
+    # the rarer close encounters are practised often enough.
+    env_config: dict = {"traffic_spread": [-12.0, 20.0], "ego_in_lane": 0.5, "same_lane": 0.5}
+    normalize_reward: bool = False  # VecNormalize the returns during training
+    lr_decay: bool = False  # learning rate falls linearly to 0
 
 
 @dataclass(frozen=True)
@@ -60,9 +63,14 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     out.parent.mkdir(parents=True, exist_ok=True)
     vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": config.env_config})
     eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=1, seed=10_000 + config.seed, env_kwargs={"config": config.env_config})
+    if config.normalize_reward:
+        from stable_baselines3.common.vec_env import VecNormalize
+
+        vec = VecNormalize(vec, norm_obs=False, norm_reward=True, gamma=config.gamma)
+        eval_env = VecNormalize(eval_env, norm_obs=False, norm_reward=False, training=False)
     logs = tensorboard if tensorboard is not None and importlib.util.find_spec("tensorboard") else None
     model = PPO(
-        "MlpPolicy", vec, learning_rate=config.learning_rate, n_steps=config.n_steps, batch_size=config.batch_size,
+        "MlpPolicy", vec, learning_rate=(lambda left: left * config.learning_rate) if config.lr_decay else config.learning_rate, n_steps=config.n_steps, batch_size=config.batch_size,
         n_epochs=config.n_epochs, gamma=config.gamma, ent_coef=config.ent_coef, seed=config.seed, device="cpu",
         policy_kwargs={"net_arch": {"pi": list(config.net), "vf": list(config.net)}, "activation_fn": torch.nn.ReLU},
         tensorboard_log=str(logs) if logs else None, verbose=0,
