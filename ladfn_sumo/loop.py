@@ -21,7 +21,7 @@ import numpy as np
 from shapely.geometry import Polygon
 
 from ladfn_sumo.config import RunConfig
-from ladfn_sumo.control.spline import ArcSpline
+from ladfn_sumo.control.spline import ArcSpline, trackable_waypoints
 from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import CoSimulation
@@ -177,7 +177,7 @@ class ClosedLoop:
                 cars.append((xv - x_e, yv, v.speed * pc.step_duration))
         state = PlannerState(0.0, float(y_e), float(y_c), section.edge_left, section.edge_right,
                              np.array(cars, dtype=float).reshape(-1, 3))
-        waypoints = self.planner.plan(state)
+        waypoints = trackable_waypoints(self.planner.plan(state), pc.smoothing, pc.max_lateral_slope)
         world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
         world[0] = est_box[:2]
         self.stanley.reset()

@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline
+from scipy.interpolate import CubicSpline, make_smoothing_spline
 
 
 class ArcSpline:
@@ -37,3 +37,27 @@ class ArcSpline:
         s = np.clip(s, 0.0, self.length)
         dx, dy, ddx, ddy = self._x(s, 1), self._y(s, 1), self._x(s, 2), self._y(s, 2)
         return (dx * ddy - dy * ddx) / np.power(dx * dx + dy * dy, 1.5)
+
+
+def trackable_waypoints(waypoints: np.ndarray, smoothing: float, max_slope: float) -> np.ndarray:
+    """The planner's waypoints (X forward, Y lateral, the ego's first) made followable by a
+    car: Y smoothed over X by a penalised cubic smoothing spline (scipy's
+    ``make_smoothing_spline``, ``lam = smoothing``; 0 keeps Y as planned) pinned at the
+    ego, then rate-limited to ``max_slope`` metres sideways per metre forward.
+
+    The abstraction the policy was trained on lets the ego jump 2 m sideways in 1 m
+    forward and, near traffic, where its reward has no cost for lateral motion, the policy
+    zig-zags; tracked literally that swings a car's heading by tens of degrees a second.
+    """
+    points = np.array(waypoints, dtype=float)
+    x, y = points[:, 0], points[:, 1]
+    if smoothing > 0.0 and len(points) >= 5 and np.all(np.diff(x) > 0.0):
+        weights = np.ones(len(x))
+        weights[0] = 1e3  # the path starts where the ego is
+        y = make_smoothing_spline(x, y, w=weights, lam=smoothing)(x)
+        y[0] = points[0, 1]
+    limited = y.copy()
+    for k in range(1, len(x)):
+        step = max_slope * abs(x[k] - x[k - 1])
+        limited[k] = limited[k - 1] + np.clip(y[k] - limited[k - 1], -step, step)
+    return np.column_stack([x, limited])

@@ -31,6 +31,9 @@ class PlannerConfig(BaseModel):
     slots: int = Field(2, ge=0)  # traffic slots, as trained
     step_duration: float = Field(0.4, gt=0.0)  # [s] one planner step, as trained
     cruise_speed: float = Field(8.0, gt=0.0)  # [m/s], as trained
+    # The loop follows the waypoints through control.spline.trackable_waypoints:
+    smoothing: float = Field(10.0, ge=0.0)  # lam of the smoothing spline of Y over X; 0: as planned
+    max_lateral_slope: float = Field(0.2, gt=0.0)  # [m sideways per m forward] (1.6 m/s at 8 m/s)
 
 
 class Planner:

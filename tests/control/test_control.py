@@ -1,4 +1,4 @@
-"""Spline against scipy, Stanley convergence on a line and on a curve, the bicycle."""
+"""Spline against scipy, trackable waypoints, Stanley convergence on a line and on a curve, the bicycle."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
 
-from ladfn_sumo.control.spline import ArcSpline
+from ladfn_sumo.control.spline import ArcSpline, trackable_waypoints
 from ladfn_sumo.control.stanley import StanleyConfig, StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, SpeedConfig, bicycle_step, speed_command
 
@@ -28,6 +28,24 @@ def test_spline_agrees_with_scipy_and_a_circle():
     heading = spline.yaw(middle)
     arc_angle = np.arcsin(np.clip(spline.position(middle)[:, 0] / 50, -1, 1))
     np.testing.assert_allclose(heading, arc_angle, atol=0.01)
+
+
+def test_trackable_waypoints_remove_the_zigzag_and_keep_the_intent():
+    # A plan the shipped policy made beside traffic in scene 2: right by 2 m, zig-zagging.
+    plan = np.array([[0, 0], [3, 2], [5, 0], [8, 1], [10, -1], [13, 0], [15, -2], [18, -1], [21, -2], [24, -2],
+                     [27, -2]], dtype=float)
+    path = trackable_waypoints(plan, smoothing=10.0, max_slope=0.2)
+    np.testing.assert_array_equal(path[:, 0], plan[:, 0])
+    assert path[0, 1] == 0.0
+    slopes = np.diff(path[:, 1]) / np.diff(path[:, 0])
+    assert np.all(np.abs(slopes) <= 0.2 + 1e-12)
+    assert np.sum(np.diff(np.sign(np.diff(path[:, 1]))) != 0) <= 1  # at most one change of direction
+    assert path[-1, 1] == pytest.approx(-2.0, abs=0.15)
+    # smoothing 0 keeps the plan where it is followable, and only rate-limits the rest
+    straight = np.column_stack([np.arange(0.0, 30.0, 3.0), np.full(10, 1.5)])
+    np.testing.assert_allclose(trackable_waypoints(straight, 0.0, 0.2), straight)
+    ramp = trackable_waypoints(np.array([[0.0, 0.0], [5.0, 2.0], [10.0, 2.0]]), 0.0, 0.2)
+    np.testing.assert_allclose(ramp[:, 1], [0.0, 1.0, 2.0])
 
 
 def _drive(path: ArcSpline, start: BicycleState, seconds: float, speed: float = 8.0) -> list[float]:
