@@ -1,5 +1,6 @@
 """A 2-D cubic spline parameterised by arc length, the interface Stanley needs
-(PythonRobotics' ``CubicSpline2D``: position, yaw and curvature at s), on scipy."""
+(PythonRobotics' ``CubicSpline2D``: position, yaw and curvature at s), on scipy, and the
+step that makes the planner's waypoints followable before a spline goes through them."""
 
 from __future__ import annotations
 
