@@ -92,9 +92,9 @@ class ClosedLoop:
         record = _Recorder()
         timing = sim.timing
         end_reason, teleported, t = "timeout", set(), 0.0
+        traffic: tuple[VehicleBox, ...] = ()  # as the last tick left it
         while True:
             clock = time.perf_counter()
-            traffic = sim.bridge.traffic() if t > 0 else ()
             if self.planner is not None and t >= next_plan:
                 path, target_speed = self._ladfn_path(est_box, (true.x, true.y, true.yaw), traffic, y_c)
                 next_plan = t + cfg.planner.replan_every
@@ -106,6 +106,7 @@ class ClosedLoop:
             true = bicycle_step(true, steer, accel, dt, cfg.stanley.wheelbase)
             clock = _lap(timing, "control", clock)
             tick = sim.tick((true.x, true.y, true.yaw))
+            traffic = tick.traffic
             t += dt
             teleported.update(tick.events.teleported)
             scan = drop_vehicles(tick.scan) if cfg.run.filter else tick.scan
