@@ -69,9 +69,19 @@ class CoSimulation:
 
         return list(libsumo.vehicle.getRoute(self.scenario.ego_id))
 
+    @property
+    def step_length(self) -> float:
+        """[s] one tick."""
+        return self.bridge.config.step_length
+
+    @property
+    def mount(self) -> np.ndarray:
+        """The LIDAR's pose on the ego (4x4, ego box centre frame)."""
+        return self.lidar.mount()
+
     def sensor_pose(self, pose: tuple[float, float, float]) -> np.ndarray:
         """World pose of the LIDAR on an ego at (x, y, yaw)."""
-        return planar_pose(*pose) @ self.lidar.mount()
+        return planar_pose(*pose) @ self.mount
 
     def tick(self, next_pose: tuple[float, float, float]) -> Tick:
         """Move the ego to ``next_pose`` (box centre x, y, yaw) over one tick."""

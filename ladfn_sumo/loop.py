@@ -82,7 +82,7 @@ class ClosedLoop:
         dt = cfg.sumo.step_length
         timeout = cfg.run.timeout or (goal - s0) / 2.0 + 30.0
         true = BicycleState(box.x, box.y, box.yaw, 0.0)
-        mount = sim.lidar.mount()
+        mount = sim.mount
         start_sensor = None  # the first sweep's pose: the odometry frame's identity
         lane_y = min(frame.section(s0).lane_centres, key=lambda c: abs(c - y0))
         path = self._lane_path(s0, goal, lane_y) if self.planner is None else None

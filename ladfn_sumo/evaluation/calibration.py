@@ -46,7 +46,7 @@ def drive_open_loop(
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp)
-        dt = sim.bridge.config.step_length
+        dt = sim.step_length
         length = distance or scenario.run_length or 100.0
         ticks = int(round((length / scenario.cruise_speed + 0.5 * ramp) / dt))
         sim.tick(ego.pose(0.0))  # settle on the line; this sweep is not used

@@ -20,7 +20,7 @@ def write_preview(scenario_path: Path, out: Path, time: float, seed: int, lidar_
         ego_box = sim.start()
         s0, lateral = sim.frame.to_frenet(np.array([[ego_box.x, ego_box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, lateral, scenario.cruise_speed)
-        dt = sim.bridge.config.step_length
+        dt = sim.step_length
         ticks = max(1, int(round(time / dt)))
         for k in range(1, ticks + 1):
             tick = sim.tick(ego.pose(k * dt))
