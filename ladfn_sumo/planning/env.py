@@ -8,11 +8,18 @@ and vehicles mirror the state for the viewer (``render_mode="rgb_array"``).
 Observation (``slots`` traffic slots, default 2 as in the paper), normalised for the
 network and clipped to [-1, 1]:
 
-    x_e / 50 m, y_e / 10 m, y_c, edge_l / 10 m, edge_r / 10 m,
+    x_e / 50 m, y_e / 10 m, y_c, edge_l / 10 m, edge_r / 10 m, k / duration,
     per slot (nearest vehicles first): presence, (x_i - x_e) / 25 m, (y_i - y_e) / 10 m, v_i / 5 m/step
 
 Traffic positions are given relative to the ego (the same information as the paper's RL
 frame coordinates, x_e being in the state, but at the resolution that collisions need).
+
+Horizon: an episode is the paper's 10 planner steps and its end is the MDP's terminal
+(``terminated``), not a time-limit truncation; k, the steps already taken, is in the
+observation so the value of a state is that of the steps it has left. (Treated as a
+truncation, stable-baselines3 bootstraps the value past step 10: the critic then chases
+an ever-growing infinite-horizon return, 20-35 for 10-step returns near 10, and the
+policy learns from noisy advantages.)
 
 Configuration (highway-env's config dict; ``reward`` is checked by ``RewardConfig``):
 ``duration`` 10 steps, ``step_duration`` 0.4 s, ``cruise_speed`` 8 m/s, ``max_traffic``
@@ -35,11 +42,12 @@ from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 
 X_SCALE, Y_SCALE, V_SCALE = 50.0, 10.0, 5.0  # [m], [m], [m/step]
 REL_X_SCALE = 25.0  # [m] traffic ahead/behind the ego
+HEAD = 6  # observation entries before the traffic slots
 
 
-def encode(state: PlannerState, slots: int) -> np.ndarray:
-    """The observation vector of a state (see module docstring)."""
-    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE]
+def encode(state: PlannerState, slots: int, elapsed: float) -> np.ndarray:
+    """The observation vector of a state, ``elapsed`` = k / duration (see module docstring)."""
+    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE, elapsed]
     rel = state.traffic[:, :2] - (state.x_e, state.y_e)
     order = np.argsort(np.hypot(rel[:, 0], rel[:, 1]))[:slots]
     slot = np.zeros((slots, 4))
@@ -54,10 +62,10 @@ class StateObservation(ObservationType):
         self.slots = slots
 
     def space(self) -> spaces.Space:
-        return spaces.Box(-1.0, 1.0, shape=(5 + 4 * self.slots,), dtype=np.float32)
+        return spaces.Box(-1.0, 1.0, shape=(HEAD + 4 * self.slots,), dtype=np.float32)
 
     def observe(self) -> np.ndarray:
-        return encode(self.env.state, self.slots)
+        return encode(self.env.state, self.slots, self.env.steps / self.env.config["duration"])
 
 
 class WaypointAction(ActionType):
@@ -174,11 +182,12 @@ class WaypointEnv(AbstractEnv):
             return {name: 0.0 for name in ("feature", "traffic", "progress", "collision", "departure")}
         return dict(self.outcome.rewards)
 
-    def _is_terminated(self) -> bool:
-        return self.outcome is not None and (self.outcome.collided or self.outcome.departed)
+    def _is_terminated(self) -> bool:  # the horizon is the MDP's terminal (module docstring)
+        done = self.outcome is not None and (self.outcome.collided or self.outcome.departed)
+        return done or self.steps >= self.config["duration"]
 
     def _is_truncated(self) -> bool:
-        return self.steps >= self.config["duration"]
+        return False
 
     def _info(self, obs, action=None) -> dict:
         done = self.outcome

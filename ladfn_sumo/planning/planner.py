@@ -44,6 +44,7 @@ class Planner:
         if not path.is_file():
             raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
         self.config = config
+        self.duration = 10  # [steps] the training episode, for the elapsed-time input
         self._check_card(path.with_suffix(".json"))
         self.model = PPO.load(path, device="cpu")
 
@@ -51,18 +52,20 @@ class Planner:
         if not card_path.is_file():
             return
         trained = json.loads(card_path.read_text())["config"].get("env_config", {})
+        self.duration = int(trained.get("duration", self.duration))
         for key, ours in (("step_duration", self.config.step_duration), ("cruise_speed", self.config.cruise_speed)):
             if key in trained and abs(trained[key] - ours) > 1e-9:
                 raise ConfigError(f"{card_path}: the model was trained with {key}={trained[key]}, not {ours}")
 
-    def action(self, state: PlannerState) -> int:
-        obs = encode(state, self.config.slots)
+    def action(self, state: PlannerState, k: int = 0) -> int:
+        """The policy's action at step k of a plan (k / duration is the elapsed-time input)."""
+        obs = encode(state, self.config.slots, min(k / self.duration, 1.0))
         return int(self.model.predict(obs, deterministic=True)[0])
 
     def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:
         """(n + 1, 2) waypoints (X, Y) in the RL frame, the ego's position first."""
         points = [(state.x_e, state.y_e)]
-        for _ in range(n or self.config.horizon):
-            state = mdp.transition(state, self.action(state))
+        for k in range(n or self.config.horizon):
+            state = mdp.transition(state, self.action(state, k))
             points.append((state.x_e, state.y_e))
         return np.asarray(points)

@@ -17,7 +17,7 @@ def test_registered_and_registering_twice_is_harmless():
     ladfn_sumo._register_envs()
     env = gym.make("ladfn-waypoint-v0")
     assert env.action_space.n == 20
-    assert env.observation_space.shape == (13,)
+    assert env.observation_space.shape == (14,)
 
 
 def test_gymnasium_and_sb3_check_env():
@@ -39,9 +39,21 @@ def test_rollouts_stay_inside_the_observation_space_and_end_within_10_steps():
         assert step <= 10 and (terminated or truncated)
 
 
+def test_the_tenth_step_is_terminal_and_the_steps_taken_are_observed():
+    """The horizon ends the MDP (no value bootstrapped past it): terminated, not truncated."""
+    env = gym.make("ladfn-waypoint-v0", config={"max_traffic": 0})
+    env.reset(seed=0)
+    env.unwrapped.reset_to(_state(y_e=0.0))
+    cruise = mdp.ACTIONS.index((3.0, 0.0))
+    for k in range(1, 11):
+        obs, _, terminated, truncated, _ = env.step(cruise)
+        assert obs[5] == pytest.approx(k / 10)
+        assert terminated == (k == 10) and not truncated
+
+
 def test_traffic_slots_are_configurable():
     env = gym.make("ladfn-waypoint-v0", config={"observation": {"type": "LadfnState", "slots": 4}})
-    assert env.observation_space.shape == (5 + 16,)
+    assert env.observation_space.shape == (6 + 16,)
 
 
 def test_render_rgb_array():

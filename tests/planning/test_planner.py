@@ -33,8 +33,6 @@ def test_features_on_both_sides_keep_it_nearly_straight(planner):
     assert np.abs(path[:, 1] - 0.5).max() <= 1.0 + 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason="known gap: the shipped PPO policy (97.4 % success on 1 000 states) drives "
-                   "into a slow car directly ahead when y_c = 0; see README, planner evaluation")
 def test_a_slow_vehicle_just_ahead_makes_it_open_the_gap_without_collision(planner):
     slow = (8.0, 0.0, 1.0)  # 8 m ahead in the ego's lane at 2.5 m/s
     state = _state(traffic=[slow])
