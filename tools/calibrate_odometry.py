@@ -4,13 +4,16 @@
 The ego drives open loop (no estimate feeds back) from rest to 8 m/s in 2 s, then at
 constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration``:
 
-  (a) rich:    buildings with detailed facades on the left, lane centre (Y = 0)
+  (a) rich:    buildings with detailed facades on the left, 18-20 m from the road centre
+               (a wide street: parking and sidewalk before them), lamps at 7.6 m; lane
+               centre (Y = 0)
   (b) hug:     the same stretch, hugging the feature side (left lane, Y = +3.5 m)
   (c) poor:    ground and sparse trees only, lane centre
   (d) traffic: the rich stretch with two vans within 10 m (left lane just ahead, own
                lane ahead), starting and driving with the ego, unfiltered
   (e) traffic + F: the same, vehicle points filtered out ("+F")
   (d', e')     the same two vans on the poor stretch, unfiltered and filtered
+  (a*, b*)     as (a, b) with the facades 8 m closer (10-12 m from the road centre)
 
 Drift % = final xy translation error / distance travelled x 100, mean +- std over seeds.
 
@@ -38,6 +41,8 @@ STRETCHES = {
     "(e) rich + two vans within 10 m, filtered (+F)": ("traffic_rich", 0.0, True),
     "(d') poor + two vans within 10 m, unfiltered": ("traffic_poor", 0.0, False),
     "(e') poor + two vans within 10 m, filtered (+F)": ("traffic_poor", 0.0, True),
+    "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False),
+    "(b*) the same, hugging the feature side": ("rich_near", 3.5, False),
 }
 
 

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Source polygons and POIs (SUMO additional file); edit freely. -->
+<!-- Source polygons and POIs (SUMO additional file); edit freely. The rich stretch with
+     its facades 10-12 m from the road centre (calib_rich.poly.xml: the same 8 m farther). -->
 <additional>
     <poly id="bn0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="-19.49,9.87 -2.50,9.87 -2.50,23.48 -19.49,23.48">
         <param key="height" value="9.5"/>

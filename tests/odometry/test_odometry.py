@@ -29,6 +29,16 @@ def test_default_backend_stays_within_the_calibration_bound_on_a_static_straight
     assert metrics.yaw_offset_deg < 1.0
 
 
+def test_hugging_the_feature_side_drifts_less_than_the_lane_centre():
+    """The paper's premise on the calibration's rich stretch (facades 18-20 m away): 3.5 m
+    closer to them, the same static run drifts about half as much (README, calibration)."""
+    drift = {}
+    for lateral in (0.0, 3.5):
+        run = drive_open_loop(CALIBRATION / "rich.sumocfg", OdometryConfig(), lateral=lateral, distance=60.0, seed=0)
+        drift[lateral] = drift_metrics(run.gt, run.est).avg_drift_m
+    assert drift[3.5] < 0.75 * drift[0.0]
+
+
 def _sweeps(cfg, ticks: int = 6, world: WorldConfig | None = None, lateral: float | None = None):
     scenario = load_scenario(cfg)
     with CoSimulation(scenario, seed=3, world=world) as sim:
