@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
-from ladfn_sumo.planning.env import encode
+from ladfn_sumo.planning.env import HEAD, encode
 from ladfn_sumo.planning.mdp import PlannerState
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
@@ -47,6 +47,10 @@ class Planner:
         self.duration = 10  # [steps] the training episode, for the elapsed-time input
         self._check_card(path.with_suffix(".json"))
         self.model = PPO.load(path, device="cpu")
+        expected = (HEAD + 4 * config.slots,)
+        if self.model.observation_space.shape != expected:
+            raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this planner "
+                              f"gives {expected[0]} ({config.slots} traffic slots); retrain it with python tools/train_planner.py")
 
     def _check_card(self, card_path: Path) -> None:
         if not card_path.is_file():

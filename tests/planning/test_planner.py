@@ -42,3 +42,10 @@ def test_a_slow_vehicle_just_ahead_makes_it_open_the_gap_without_collision(plann
     assert gap.min() >= 3.0
     lateral = np.abs(path[:, 1] - slow[1])
     assert gap[-1] > gap[0] or lateral[-1] >= 3.0
+
+
+def test_a_model_with_another_observation_is_refused_with_its_path():
+    from ladfn_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="ladfn_ppo.zip: the model observes 14 values, this planner gives 18"):
+        Planner(PlannerConfig(slots=3))
