@@ -45,8 +45,14 @@ REL_X_SCALE = 25.0  # [m] traffic ahead/behind the ego
 HEAD = 6  # observation entries before the traffic slots
 
 
-def encode(state: PlannerState, slots: int, elapsed: float) -> np.ndarray:
-    """The observation vector of a state, ``elapsed`` = k / duration (see module docstring)."""
+def observation_size(slots: int) -> int:
+    return HEAD + 4 * slots
+
+
+def encode(state: PlannerState, slots: int, step: int, duration: int) -> np.ndarray:
+    """The observation vector of a state ``step`` steps into an episode of ``duration``
+    (see module docstring)."""
+    elapsed = min(step / duration, 1.0)
     head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE, elapsed]
     rel = state.traffic[:, :2] - (state.x_e, state.y_e)
     order = np.argsort(np.hypot(rel[:, 0], rel[:, 1]))[:slots]
@@ -62,10 +68,10 @@ class StateObservation(ObservationType):
         self.slots = slots
 
     def space(self) -> spaces.Space:
-        return spaces.Box(-1.0, 1.0, shape=(HEAD + 4 * self.slots,), dtype=np.float32)
+        return spaces.Box(-1.0, 1.0, shape=(observation_size(self.slots),), dtype=np.float32)
 
     def observe(self) -> np.ndarray:
-        return encode(self.env.state, self.slots, self.env.steps / self.env.config["duration"])
+        return encode(self.env.state, self.slots, self.env.steps, self.env.config["duration"])
 
 
 class WaypointAction(ActionType):

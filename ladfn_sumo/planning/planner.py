@@ -16,7 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
-from ladfn_sumo.planning.env import HEAD, encode
+from ladfn_sumo.planning.env import WaypointEnv, encode, observation_size
 from ladfn_sumo.planning.mdp import PlannerState
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
@@ -44,26 +44,28 @@ class Planner:
         if not path.is_file():
             raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
         self.config = config
-        self.duration = 10  # [steps] the training episode, for the elapsed-time input
-        self._check_card(path.with_suffix(".json"))
+        trained = self._check_card(path.with_suffix(".json"))
+        # [steps] the training episode, for the elapsed-steps input
+        self.duration = int(trained.get("duration", WaypointEnv.default_config()["duration"]))
         self.model = PPO.load(path, device="cpu")
-        expected = (HEAD + 4 * config.slots,)
-        if self.model.observation_space.shape != expected:
+        expected = observation_size(config.slots)
+        if self.model.observation_space.shape != (expected,):
             raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this planner "
-                              f"gives {expected[0]} ({config.slots} traffic slots); retrain it with python tools/train_planner.py")
+                              f"gives {expected} ({config.slots} traffic slots); retrain it with python tools/train_planner.py")
 
-    def _check_card(self, card_path: Path) -> None:
+    def _check_card(self, card_path: Path) -> dict:
+        """The environment settings the model was trained with ({} without a card)."""
         if not card_path.is_file():
-            return
+            return {}
         trained = json.loads(card_path.read_text())["config"].get("env_config", {})
-        self.duration = int(trained.get("duration", self.duration))
         for key, ours in (("step_duration", self.config.step_duration), ("cruise_speed", self.config.cruise_speed)):
             if key in trained and abs(trained[key] - ours) > 1e-9:
                 raise ConfigError(f"{card_path}: the model was trained with {key}={trained[key]}, not {ours}")
+        return trained
 
     def action(self, state: PlannerState, k: int = 0) -> int:
-        """The policy's action at step k of a plan (k / duration is the elapsed-time input)."""
-        obs = encode(state, self.config.slots, min(k / self.duration, 1.0))
+        """The policy's action at step k of a plan."""
+        obs = encode(state, self.config.slots, k, self.duration)
         return int(self.model.predict(obs, deterministic=True)[0])
 
     def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:

@@ -21,22 +21,29 @@ from ladfn_sumo.world.static import WorldConfig
 CALIBRATION = ROOT / "scenarios" / "calibration"
 
 
-def test_default_backend_stays_within_the_calibration_bound_on_a_static_straight_run():
-    run = drive_open_loop(CALIBRATION / "rich.sumocfg", OdometryConfig(), lateral=0.0, distance=60.0, seed=0)
-    metrics = drift_metrics(run.gt, run.est)
+def _rich_run(lateral: float):
+    return drive_open_loop(CALIBRATION / "rich.sumocfg", OdometryConfig(), lateral=lateral, distance=60.0, seed=0)
+
+
+@pytest.fixture(scope="module")
+def lane_centre_run():
+    """60 m of the calibration's rich stretch at the lane centre (shared by two tests)."""
+    return _rich_run(0.0)
+
+
+def test_default_backend_stays_within_the_calibration_bound_on_a_static_straight_run(lane_centre_run):
+    metrics = drift_metrics(lane_centre_run.gt, lane_centre_run.est)
     assert metrics.distance_m == pytest.approx(60.0, abs=1.0)
     assert 100 * metrics.final_drift_m / metrics.distance_m <= 1.0
     assert metrics.yaw_offset_deg < 1.0
 
 
-def test_hugging_the_feature_side_drifts_less_than_the_lane_centre():
+def test_hugging_the_feature_side_drifts_less_than_the_lane_centre(lane_centre_run):
     """The paper's premise on the calibration's rich stretch (facades 18-20 m away): 3.5 m
     closer to them, the same static run drifts about half as much (README, calibration)."""
-    drift = {}
-    for lateral in (0.0, 3.5):
-        run = drive_open_loop(CALIBRATION / "rich.sumocfg", OdometryConfig(), lateral=lateral, distance=60.0, seed=0)
-        drift[lateral] = drift_metrics(run.gt, run.est).avg_drift_m
-    assert drift[3.5] < 0.75 * drift[0.0]
+    hugging = _rich_run(3.5)
+    centre = drift_metrics(lane_centre_run.gt, lane_centre_run.est).avg_drift_m
+    assert drift_metrics(hugging.gt, hugging.est).avg_drift_m < 0.75 * centre
 
 
 def _sweeps(cfg, ticks: int = 6, world: WorldConfig | None = None, lateral: float | None = None):
