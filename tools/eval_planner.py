@@ -3,12 +3,14 @@
 states of ``ladfn-waypoint-v0``: success rate (no collision, no road departure), mean
 return and mean per-episode reward terms.
 
-    python tools/eval_planner.py [--episodes 1000] [--model ladfn_sumo/planning/models/ladfn_ppo.zip]
+    python tools/eval_planner.py [--episodes 1000]
+    python tools/eval_planner.py --model runs/ppo_plain.zip    # adds a model you trained
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from ladfn_sumo.planning.evaluate import TERMS, evaluate, greedy, keep_lane, ppo_policy, random_policy
@@ -19,10 +21,16 @@ from ladfn_sumo.planning.training import load_model
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--episodes", type=int, default=1000)
-    parser.add_argument("--model", type=Path, default=DEFAULT_MODEL)
+    parser.add_argument("--model", type=Path, action="append", default=[], help="another model to evaluate (repeatable)")
     args = parser.parse_args()
-    policies = {"PPO (shipped)": ppo_policy(load_model(args.model)), "keep-lane": keep_lane,
-                "greedy one-step": greedy, "random": random_policy(0)}
+    policies = {}
+    for path in [DEFAULT_MODEL, *args.model]:
+        if not path.is_file():
+            sys.exit(f"error: {path}: no such model file (train one with python tools/train_planner.py --out ...)")
+        model = load_model(path)
+        name = "shipped" if path == DEFAULT_MODEL else path.stem
+        policies[f"{type(model).__name__} ({name})"] = ppo_policy(model)
+    policies.update({"keep-lane": keep_lane, "greedy one-step": greedy, "random": random_policy(0)})
     print(f"{args.episodes} seeded initial states (seeds 0..{args.episodes - 1})\n")
     print("| policy | success % | mean return | " + " | ".join(TERMS) + " |")
     print("|---|---|---|" + "---|" * len(TERMS))

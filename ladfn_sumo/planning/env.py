@@ -180,6 +180,10 @@ class WaypointEnv(AbstractEnv):
         if self.render_mode is not None:
             self._sync_vehicles()
 
+    def action_masks(self) -> np.ndarray:
+        """The safe actions of the current state (``mdp.safe_actions``), for masked PPO."""
+        return mdp.safe_actions(self.state, self.reward_config)
+
     def _reward(self, action) -> float:
         return self.outcome.reward
 

@@ -13,6 +13,7 @@ from typing import Callable
 
 import gymnasium as gym
 import numpy as np
+from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import PlannerState
@@ -40,6 +41,9 @@ def random_policy(seed: int) -> Policy:
 
 
 def ppo_policy(model) -> Policy:
+    """The model's deterministic action; a MaskablePPO model sees the state's safe actions."""
+    if isinstance(model, MaskablePPO):
+        return lambda state, obs, env: int(model.predict(obs, deterministic=True, action_masks=env.unwrapped.action_masks())[0])
     return lambda state, obs, env: int(model.predict(obs, deterministic=True)[0])
 
 

@@ -100,6 +100,18 @@ def step(state: PlannerState, action: int, config: RewardConfig, cruise: float) 
     return Outcome(nxt, reward_terms(state, nxt, action, config, cruise, collided, departed), collided, departed)
 
 
+def safe_actions(state: PlannerState, config: RewardConfig) -> np.ndarray:
+    """(20,) bool: the actions whose next step neither collides nor leaves the road (all of
+    them when none does), the same tests as ``step``'s, for every action at once."""
+    moves = np.asarray(ACTIONS)
+    x, y = state.x_e + moves[:, 0], state.y_e + moves[:, 1]
+    tx, ty = state.traffic[:, 0] + state.traffic[:, 2], state.traffic[:, 1]
+    collided = (np.hypot(x[:, None] - tx[None, :], y[:, None] - ty[None, :]) < config.collision_distance).any(axis=1)
+    on_road = (state.edge_r + config.edge_margin <= y) & (y <= state.edge_l - config.edge_margin)
+    safe = on_road & ~collided
+    return safe if safe.any() else np.ones(len(ACTIONS), dtype=bool)
+
+
 def reward_terms(before: PlannerState, after: PlannerState, action: int, config: RewardConfig,
                  cruise: float, collided: bool, departed: bool) -> dict[str, float]:
     ax, ay = ACTIONS[action]

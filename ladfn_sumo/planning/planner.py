@@ -1,23 +1,27 @@
 """The runtime planner: unroll the PPO policy n steps through the same abstraction it
 was trained on (traffic at constant speed, ``y_c`` held) and return the waypoints.
 
-Deterministic actions. The shipped model (package data) is loaded by default; its card
-(``ladfn_ppo.json``) names the environment settings it was trained with, and the planner
-refuses a configuration that disagrees with them.
+Deterministic actions; a model trained with the safety mask (MaskablePPO, see
+``training``) gets the same mask here, with the distances it was trained with. The
+shipped model (package data) is loaded by default; its card (``ladfn_ppo.json``) names
+the environment settings it was trained with, and the planner refuses a configuration
+that disagrees with them.
 """
 
 from __future__ import annotations
 
 import json
+import zipfile
 from pathlib import Path
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
+from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.env import WaypointEnv, encode, observation_size
-from ladfn_sumo.planning.mdp import PlannerState
+from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
 
@@ -38,7 +42,7 @@ class PlannerConfig(BaseModel):
 
 class Planner:
     def __init__(self, config: PlannerConfig) -> None:
-        from stable_baselines3 import PPO
+        from ladfn_sumo.planning.training import load_model
 
         path = Path(config.model or DEFAULT_MODEL)
         if not path.is_file():
@@ -47,7 +51,13 @@ class Planner:
         trained = self._check_card(path.with_suffix(".json"))
         # [steps] the training episode, for the elapsed-steps input
         self.duration = int(trained.get("duration", WaypointEnv.default_config()["duration"]))
-        self.model = PPO.load(path, device="cpu")
+        self.reward_config = RewardConfig(**trained.get("reward", {}))  # the safety mask's distances
+        try:
+            self.model = load_model(path)
+        except (zipfile.BadZipFile, KeyError, ValueError) as error:
+            raise ConfigError(f"{path}: not a stable-baselines3 model file ({error}); "
+                              "train one with python tools/train_planner.py") from None
+        self.masked = isinstance(self.model, MaskablePPO)
         expected = observation_size(config.slots)
         if self.model.observation_space.shape != (expected,):
             raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this planner "
@@ -66,6 +76,9 @@ class Planner:
     def action(self, state: PlannerState, k: int = 0) -> int:
         """The policy's action at step k of a plan."""
         obs = encode(state, self.config.slots, k, self.duration)
+        if self.masked:
+            safe = mdp.safe_actions(state, self.reward_config)
+            return int(self.model.predict(obs, deterministic=True, action_masks=safe)[0])
         return int(self.model.predict(obs, deterministic=True)[0])
 
     def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:

@@ -1,6 +1,15 @@
 """PPO training of the waypoint policy with the paper's settings (§IV-B): actor and
 critic MLPs 64-64-32-32-16-16 with ReLU, batch 128, gamma 0.9999 (stable-baselines3).
 
+Safety mask (a choice of ours, not the paper's): by default the policy is sb3-contrib's
+MaskablePPO, PPO with invalid-action masking: at every step the actions whose next
+state collides (< 3 m) or leaves the road (``mdp.safe_actions``, the MDP's own one-step
+tests) get zero probability, in training, in evaluation and in the runtime planner
+alike. The greedy baseline sees the same one-step outcome. Without the mask (``masked:
+false``, ``--no-mask``) PPO must learn those boundaries from the rare failures and, with
+the same budget, ends at 97.9 % success and a mean return of 10.72, below the greedy
+baseline's 10.96; with it, 100 % and 11.33 (README, Planner evaluation).
+
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
 """
@@ -10,12 +19,15 @@ from __future__ import annotations
 import importlib.util
 import json
 import time
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import gymnasium as gym
 import torch
 from pydantic import BaseModel, ConfigDict, Field
+from sb3_contrib import MaskablePPO
+from sb3_contrib.common.maskable.callbacks import MaskableEvalCallback
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import EvalCallback
 from stable_baselines3.common.env_util import make_vec_env
@@ -31,9 +43,12 @@ class TrainConfig(BaseModel):
 
     timesteps: int = Field(800_000, ge=1)
     seed: int = 0
-    envs: int = Field(4, ge=1)  # parallel environments (in-process: deterministic)
+    # 8 in-process environments (deterministic) of 1024 steps a rollout: the same 8192
+    # samples an update as 4 x 2048, in half the policy calls (training ~20 % faster).
+    envs: int = Field(8, ge=1)
+    eval_envs: int = Field(4, ge=1)  # environments the periodic evaluation batches its episodes over
     learning_rate: float = Field(3e-4, gt=0.0)
-    n_steps: int = Field(2048, ge=8)  # per environment and rollout: long rollouts train better here
+    n_steps: int = Field(1024, ge=8)  # per environment and rollout: long rollouts train better here
     n_epochs: int = Field(10, ge=1)
     ent_coef: float = Field(0.005, ge=0.0)
     batch_size: int = Field(128, ge=2)  # the paper's
@@ -48,6 +63,8 @@ class TrainConfig(BaseModel):
     env_config: dict = {"traffic_spread": [-12.0, 20.0], "ego_in_lane": 0.5, "same_lane": 0.5}
     normalize_reward: bool = False  # VecNormalize the returns during training
     lr_decay: bool = False  # learning rate falls linearly to 0
+    # Safety mask (module docstring): MaskablePPO over mdp.safe_actions; False: plain PPO.
+    masked: bool = True
 
 
 @dataclass(frozen=True)
@@ -62,28 +79,30 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": config.env_config})
-    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=1, seed=10_000 + config.seed, env_kwargs={"config": config.env_config})
+    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=config.eval_envs, seed=10_000 + config.seed, env_kwargs={"config": config.env_config})
     if config.normalize_reward:
         from stable_baselines3.common.vec_env import VecNormalize
 
         vec = VecNormalize(vec, norm_obs=False, norm_reward=True, gamma=config.gamma)
         eval_env = VecNormalize(eval_env, norm_obs=False, norm_reward=False, training=False)
     logs = tensorboard if tensorboard is not None and importlib.util.find_spec("tensorboard") else None
-    model = PPO(
+    algo = MaskablePPO if config.masked else PPO
+    model = algo(
         "MlpPolicy", vec, learning_rate=(lambda left: left * config.learning_rate) if config.lr_decay else config.learning_rate, n_steps=config.n_steps, batch_size=config.batch_size,
         n_epochs=config.n_epochs, gamma=config.gamma, ent_coef=config.ent_coef, seed=config.seed, device="cpu",
         policy_kwargs={"net_arch": {"pi": list(config.net), "vf": list(config.net)}, "activation_fn": torch.nn.ReLU},
         tensorboard_log=str(logs) if logs else None, verbose=0,
     )
     best_dir = out.parent / f".{out.stem}_best"
-    callback = EvalCallback(eval_env, n_eval_episodes=config.eval_episodes, eval_freq=max(1, config.eval_every // config.envs),
+    evaluator = MaskableEvalCallback if config.masked else EvalCallback
+    callback = evaluator(eval_env, n_eval_episodes=config.eval_episodes, eval_freq=max(1, config.eval_every // config.envs),
                             best_model_save_path=str(best_dir), deterministic=True, verbose=0)
     start = time.perf_counter()
     model.learn(total_timesteps=config.timesteps, callback=callback, progress_bar=progress_bar)
     wall = time.perf_counter() - start
     best = best_dir / "best_model.zip"
     if best.exists():
-        model = PPO.load(best, device="cpu")
+        model = algo.load(best, device="cpu")
     model.save(out)
     final = evaluate(ppo_policy(model), episodes=config.final_episodes, seed=0)
     card = {
@@ -94,6 +113,7 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
         "steps_per_s": round(config.timesteps / wall, 1),
         "best_eval_mean_reward": float(callback.best_mean_reward),
         "evaluation": final.as_dict(),
+        "algorithm": algo.__name__,
         "torch": torch.__version__,
     }
     card_path = out.with_suffix(".json")
@@ -107,8 +127,12 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     return TrainResult(out.with_suffix(".zip"), card_path, card)
 
 
-def load_model(path: Path) -> PPO:
-    return PPO.load(Path(path), device="cpu")
+def load_model(path: Path) -> PPO | MaskablePPO:
+    """A trained model, PPO or MaskablePPO as its file says (the policy class it saved)."""
+    path = Path(path)
+    with zipfile.ZipFile(path) as archive:
+        policy = json.loads(archive.read("data"))["policy_class"].get("__module__", "")
+    return (MaskablePPO if policy.startswith("sb3_contrib") else PPO).load(path, device="cpu")
 
 
 def environment(config: dict | None = None) -> gym.Env:

@@ -100,6 +100,28 @@ def test_collision_and_departure_end_with_penalties():
     assert off.departed and off.rewards["departure"] == -config.departure_penalty
 
 
+def test_safe_actions_are_those_whose_step_neither_collides_nor_departs():
+    """The safety mask is the MDP's own one-step tests, for every action at once."""
+    env = gym.make("ladfn-waypoint-v0", config={"traffic_spread": [-12.0, 20.0], "same_lane": 0.5})
+    inner, rng, masked = env.unwrapped, np.random.default_rng(0), 0
+    for seed in range(100):
+        env.reset(seed=seed)
+        for _ in range(10):
+            outcomes = [mdp.step(inner.state, a, inner.reward_config, inner.cruise) for a in range(20)]
+            expected = np.array([not (o.collided or o.departed) for o in outcomes])
+            assert np.array_equal(inner.action_masks(), expected if expected.any() else np.ones(20, dtype=bool))
+            masked += int((~expected).any())
+            _, _, terminated, _, _ = env.step(int(rng.choice(np.flatnonzero(inner.action_masks()))))
+            if terminated:
+                break
+    assert masked > 50  # the cases exercised include masked actions
+
+
+def test_with_no_safe_action_every_action_stays_allowed():
+    boxed_in = _state(traffic=[(x + 1.0, y, 0.0) for x in (1.0, 2.0, 3.0, 5.0) for y in (-2.0, -1.0, 0.0, 1.0, 2.0)])
+    assert mdp.safe_actions(boxed_in, RewardConfig()).all()
+
+
 def test_even_power_is_refused():
     with pytest.raises(ValueError, match="odd"):
         RewardConfig(O=2)

@@ -1,17 +1,38 @@
-"""The training tool's function on a tiny budget: the best model, its card, clean-up."""
+"""The training tool's function on a tiny budget: the best model, its card, clean-up, and
+the model it writes driving the runtime planner (masked and plain PPO)."""
 
 from __future__ import annotations
 
 import json
 
+import numpy as np
+import pytest
+from sb3_contrib import MaskablePPO
+from stable_baselines3 import PPO
+
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
+from ladfn_sumo.planning.planner import Planner, PlannerConfig
 from ladfn_sumo.planning.training import TrainConfig, load_model, train
 
 
-def test_train_writes_the_best_model_and_its_card(tmp_path):
-    config = TrainConfig(timesteps=512, envs=2, n_steps=64, net=[8], eval_every=128, eval_episodes=5, final_episodes=10)
+@pytest.mark.parametrize("masked, algorithm", [(True, MaskablePPO), (False, PPO)])
+def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
+    config = TrainConfig(timesteps=512, envs=2, n_steps=64, net=[8], eval_every=128, eval_episodes=5, final_episodes=10,
+                         masked=masked)
     result = train(config, tmp_path / "tiny", progress_bar=False)
     card = json.loads(result.card_path.read_text())
     assert card == result.card and card["timesteps"] == 512 and card["seed"] == 0
+    assert card["algorithm"] == algorithm.__name__
     assert card["evaluation"]["episodes"] == 10 and 0.0 <= card["evaluation"]["success_rate"] <= 1.0
-    assert load_model(result.model_path).observation_space.shape == (14,)
+    model = load_model(result.model_path)
+    assert type(model) is algorithm and model.observation_space.shape == (14,)
     assert not (tmp_path / ".tiny_best").exists()  # the checkpoint folder is cleaned up
+
+    planner = Planner(PlannerConfig(model=result.model_path))
+    assert planner.masked == masked
+    wall = PlannerState(0.0, 0.0, 0.0, 5.25, -5.25, np.array([[4.0, y, 0.0] for y in (-2.0, -1.0, 0.0, 1.0, 2.0)]))
+    if masked:  # an untrained policy still never picks an action the mask forbids
+        safe = mdp.safe_actions(wall, RewardConfig())
+        assert not safe.all() and safe[planner.action(wall)]
+    assert planner.plan(wall, 3).shape == (4, 2)
