@@ -4,7 +4,7 @@ states of ``ladfn-waypoint-v0``: success rate (no collision, no road departure),
 return and mean per-episode reward terms.
 
     python tools/eval_planner.py [--episodes 1000]
-    python tools/eval_planner.py --model runs/ppo_plain.zip    # adds a model you trained
+    python tools/eval_planner.py --model runs/ppo_masked.zip    # adds a model you trained
 """
 
 from __future__ import annotations

@@ -1,12 +1,12 @@
 #!/usr/bin/env python
-"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``,
-with the one-step safety mask (sb3-contrib's MaskablePPO) unless ``--no-mask``.
+"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``;
+``--mask`` trains sb3-contrib's MaskablePPO with the one-step safety mask instead.
 
 The defaults reproduce the shipped model (``ladfn_sumo/planning/models/ladfn_ppo.zip``):
 
     python tools/train_planner.py                          # -> the shipped model's path
     python tools/train_planner.py --timesteps 50000 --seed 3 --envs 2 --out runs/ppo_s3
-    python tools/train_planner.py --no-mask --out runs/ppo_plain    # plain PPO, to compare
+    python tools/train_planner.py --mask --out runs/ppo_masked     # the safety-masked variant
 
 Writes ``OUT.zip`` (the best model by periodic evaluation) and ``OUT.json`` (config, seed,
 timesteps, wall time, evaluation on 1 000 seeded states). TensorBoard logs go to
@@ -33,13 +33,13 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--envs", type=int, default=defaults.envs, help="parallel environments")
     parser.add_argument("--out", type=Path, default=SHIPPED, help="output path without suffix")
-    parser.add_argument("--no-mask", action="store_true", help="plain PPO, without the safety mask (MaskablePPO)")
+    parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask (see README: it collides in the closed loop)")
     parser.add_argument("--tensorboard", type=Path, default=None, help="TensorBoard log directory")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args()
     if args.timesteps <= 0 or args.envs <= 0:
         sys.exit("error: --timesteps and --envs must be positive")
-    config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=not args.no_mask)
+    config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=args.mask)
     result = train(config, args.out.with_suffix(""), progress_bar=not args.no_progress, tensorboard=args.tensorboard)
     ev = result.card["evaluation"]
     print(f"model {result.model_path}\ncard  {result.card_path}")

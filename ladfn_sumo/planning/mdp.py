@@ -96,7 +96,7 @@ def step(state: PlannerState, action: int, config: RewardConfig, cruise: float) 
     """Transition and reward of one step; ``cruise`` is the reference speed a_ref [m/step]."""
     nxt = transition(state, action)
     collided = bool(np.any(_distances(nxt) < config.collision_distance))
-    departed = not (nxt.edge_r + config.edge_margin <= nxt.y_e <= nxt.edge_l - config.edge_margin)
+    departed = not bool(_on_road(nxt, nxt.y_e, config))
     return Outcome(nxt, reward_terms(state, nxt, action, config, cruise, collided, departed), collided, departed)
 
 
@@ -107,8 +107,7 @@ def safe_actions(state: PlannerState, config: RewardConfig) -> np.ndarray:
     x, y = state.x_e + moves[:, 0], state.y_e + moves[:, 1]
     tx, ty = state.traffic[:, 0] + state.traffic[:, 2], state.traffic[:, 1]
     collided = (np.hypot(x[:, None] - tx[None, :], y[:, None] - ty[None, :]) < config.collision_distance).any(axis=1)
-    on_road = (state.edge_r + config.edge_margin <= y) & (y <= state.edge_l - config.edge_margin)
-    safe = on_road & ~collided
+    safe = _on_road(state, y, config) & ~collided
     return safe if safe.any() else np.ones(len(ACTIONS), dtype=bool)
 
 
@@ -143,6 +142,11 @@ def traffic_reward(before: PlannerState, after: PlannerState, ax: float, near: n
     speed = np.abs(ax - before.traffic[near, 2])
     gap = np.abs(after.traffic[near, 1] - after.y_e) - np.abs(before.traffic[near, 1] - before.y_e)
     return float(np.sum(config.K3 * speed + config.K4 * gap))
+
+
+def _on_road(state: PlannerState, y, config: RewardConfig):
+    """Whether lateral position(s) y keep the ego's centre ``edge_margin`` inside the edges."""
+    return (state.edge_r + config.edge_margin <= y) & (y <= state.edge_l - config.edge_margin)
 
 
 def _distances(state: PlannerState) -> np.ndarray:

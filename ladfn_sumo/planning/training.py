@@ -1,14 +1,14 @@
 """PPO training of the waypoint policy with the paper's settings (§IV-B): actor and
 critic MLPs 64-64-32-32-16-16 with ReLU, batch 128, gamma 0.9999 (stable-baselines3).
 
-Safety mask (a choice of ours, not the paper's): by default the policy is sb3-contrib's
-MaskablePPO, PPO with invalid-action masking: at every step the actions whose next
-state collides (< 3 m) or leaves the road (``mdp.safe_actions``, the MDP's own one-step
-tests) get zero probability, in training, in evaluation and in the runtime planner
-alike. The greedy baseline sees the same one-step outcome. Without the mask (``masked:
-false``, ``--no-mask``) PPO must learn those boundaries from the rare failures and, with
-the same budget, ends at 97.9 % success and a mean return of 10.72, below the greedy
-baseline's 10.96; with it, 100 % and 11.33 (README, Planner evaluation).
+Safety mask (``masked: true``, ``--mask``; an option of ours, not the paper's, and not
+the default): sb3-contrib's MaskablePPO, PPO with invalid-action masking: at every step
+the actions whose next state collides (< 3 m) or leaves the road (``mdp.safe_actions``,
+the MDP's own one-step tests) get zero probability, in training, in evaluation and in
+the runtime planner alike. In the MDP it never fails and out-earns the greedy baseline
+(100 %, return 11.34 against 10.96), but in the closed loop it collides: it learns to
+pass traffic right at the 3 m circle, which real vehicle boxes and a tracked spline do
+not allow (README, Planner evaluation).
 
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
@@ -43,12 +43,10 @@ class TrainConfig(BaseModel):
 
     timesteps: int = Field(800_000, ge=1)
     seed: int = 0
-    # 8 in-process environments (deterministic) of 1024 steps a rollout: the same 8192
-    # samples an update as 4 x 2048, in half the policy calls (training ~20 % faster).
-    envs: int = Field(8, ge=1)
-    eval_envs: int = Field(4, ge=1)  # environments the periodic evaluation batches its episodes over
+    envs: int = Field(4, ge=1)  # parallel environments (in-process: deterministic)
+    eval_envs: int = Field(1, ge=1)  # environments the periodic evaluation batches its episodes over
     learning_rate: float = Field(3e-4, gt=0.0)
-    n_steps: int = Field(1024, ge=8)  # per environment and rollout: long rollouts train better here
+    n_steps: int = Field(2048, ge=8)  # per environment and rollout: long rollouts train better here
     n_epochs: int = Field(10, ge=1)
     ent_coef: float = Field(0.005, ge=0.0)
     batch_size: int = Field(128, ge=2)  # the paper's
@@ -64,7 +62,7 @@ class TrainConfig(BaseModel):
     normalize_reward: bool = False  # VecNormalize the returns during training
     lr_decay: bool = False  # learning rate falls linearly to 0
     # Safety mask (module docstring): MaskablePPO over mdp.safe_actions; False: plain PPO.
-    masked: bool = True
+    masked: bool = False
 
 
 @dataclass(frozen=True)

@@ -1,11 +1,10 @@
-"""Behaviour of the shipped PPO planner on hand-built states, and its safety mask."""
+"""Behaviour of the shipped PPO planner on hand-built states."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import PlannerState
 from ladfn_sumo.planning.planner import Planner, PlannerConfig
 
@@ -60,19 +59,3 @@ def test_a_file_that_is_no_model_is_refused_with_its_path(tmp_path):
     with pytest.raises(ConfigError, match="model.zip: not a stable-baselines3 model file"):
         Planner(PlannerConfig(model=bad))
 
-
-def test_the_shipped_planner_only_takes_safe_actions(planner):
-    """The shipped model is masked: on seeded states of the environment it never picks an
-    action whose step collides or leaves the road while a safe one exists."""
-    import gymnasium as gym
-
-    env = gym.make("ladfn-waypoint-v0", config={"traffic_spread": [-12.0, 20.0], "same_lane": 0.5})
-    assert planner.masked
-    for seed in range(100):
-        env.reset(seed=seed)
-        for k in range(10):
-            state = env.unwrapped.state
-            action = planner.action(state, k)
-            assert mdp.safe_actions(state, planner.reward_config)[action]
-            if env.step(action)[2]:
-                break
