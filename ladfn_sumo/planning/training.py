@@ -7,8 +7,8 @@ the actions whose next state collides (< 3 m) or leaves the road (``mdp.safe_act
 the MDP's own one-step tests) get zero probability, in training, in evaluation and in
 the runtime planner alike. In the MDP it never fails and out-earns the greedy baseline
 (100 %, return 11.34 against 10.96), but in the closed loop it collides: it learns to
-pass traffic right at the 3 m circle, which real vehicle boxes and a tracked spline do
-not allow (README, Planner evaluation).
+drive close to traffic, which the loop's vehicle boxes, lane-changing SUMO traffic and a
+tracked spline do not forgive (README, Planner evaluation).
 
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
