@@ -40,11 +40,16 @@ def random_policy(seed: int) -> Policy:
     return lambda state, obs, env: int(rng.integers(len(mdp.ACTIONS)))
 
 
-def ppo_policy(model) -> Policy:
-    """The model's deterministic action; a MaskablePPO model sees the state's safe actions."""
+def act(model, obs: np.ndarray, state: PlannerState, config: mdp.RewardConfig) -> int:
+    """The model's deterministic action; a MaskablePPO model sees the state's safe actions
+    (``mdp.safe_actions``). Evaluation and the runtime planner both act through this."""
     if isinstance(model, MaskablePPO):
-        return lambda state, obs, env: int(model.predict(obs, deterministic=True, action_masks=env.unwrapped.action_masks())[0])
-    return lambda state, obs, env: int(model.predict(obs, deterministic=True)[0])
+        return int(model.predict(obs, deterministic=True, action_masks=mdp.safe_actions(state, config))[0])
+    return int(model.predict(obs, deterministic=True)[0])
+
+
+def ppo_policy(model) -> Policy:
+    return lambda state, obs, env: act(model, obs, state, env.unwrapped.reward_config)
 
 
 @dataclass(frozen=True)

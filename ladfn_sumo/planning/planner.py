@@ -21,7 +21,9 @@ from sb3_contrib import MaskablePPO
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.env import WaypointEnv, encode, observation_size
+from ladfn_sumo.planning.evaluate import act
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
+from ladfn_sumo.planning.training import load_model
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
 
@@ -42,8 +44,6 @@ class PlannerConfig(BaseModel):
 
 class Planner:
     def __init__(self, config: PlannerConfig) -> None:
-        from ladfn_sumo.planning.training import load_model
-
         path = Path(config.model or DEFAULT_MODEL)
         if not path.is_file():
             raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
@@ -57,11 +57,15 @@ class Planner:
         except (zipfile.BadZipFile, KeyError, ValueError) as error:
             raise ConfigError(f"{path}: not a stable-baselines3 model file ({error}); "
                               "train one with python tools/train_planner.py") from None
-        self.masked = isinstance(self.model, MaskablePPO)
         expected = observation_size(config.slots)
         if self.model.observation_space.shape != (expected,):
             raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this planner "
                               f"gives {expected} ({config.slots} traffic slots); retrain it with python tools/train_planner.py")
+
+    @property
+    def masked(self) -> bool:
+        """Whether the model was trained with the safety mask (it then acts with it)."""
+        return isinstance(self.model, MaskablePPO)
 
     def _check_card(self, card_path: Path) -> dict:
         """The environment settings the model was trained with ({} without a card)."""
@@ -75,11 +79,7 @@ class Planner:
 
     def action(self, state: PlannerState, k: int = 0) -> int:
         """The policy's action at step k of a plan."""
-        obs = encode(state, self.config.slots, k, self.duration)
-        if self.masked:
-            safe = mdp.safe_actions(state, self.reward_config)
-            return int(self.model.predict(obs, deterministic=True, action_masks=safe)[0])
-        return int(self.model.predict(obs, deterministic=True)[0])
+        return act(self.model, encode(state, self.config.slots, k, self.duration), state, self.reward_config)
 
     def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:
         """(n + 1, 2) waypoints (X, Y) in the RL frame, the ego's position first."""
