@@ -1,12 +1,16 @@
 #!/usr/bin/env python
-"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``;
-``--mask`` trains sb3-contrib's MaskablePPO with the one-step safety mask instead.
+"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``,
+kickstarted from a behaviour clone of the greedy one-step lookahead and with a learning
+rate falling to 0. ``--from-scratch``: PPO alone at a constant learning rate, as the paper
+trains it; ``--mask``: sb3-contrib's MaskablePPO with the one-step safety mask, likewise
+from scratch (the mask and the kickstart are two answers to the same shortfall, README).
 
 The defaults reproduce the shipped model (``ladfn_sumo/planning/models/ladfn_ppo.zip``):
 
     python tools/train_planner.py                          # -> the shipped model's path
     python tools/train_planner.py --timesteps 50000 --seed 3 --envs 2 --out runs/ppo_s3
     python tools/train_planner.py --mask --out runs/ppo_masked     # the safety-masked variant
+    python tools/train_planner.py --from-scratch --out runs/ppo_scratch   # no kickstart
 
 Writes ``OUT.zip`` (the best model by periodic evaluation) and ``OUT.json`` (config, seed,
 timesteps, wall time, evaluation on 1 000 seeded states). TensorBoard logs go to
@@ -33,16 +37,23 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--envs", type=int, default=defaults.envs, help="parallel environments")
     parser.add_argument("--out", type=Path, default=SHIPPED, help="output path without suffix")
-    parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask (see README: it collides in the closed loop)")
+    parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask, from scratch (see README: it collides in the closed loop)")
+    parser.add_argument("--from-scratch", action="store_true", help="no behaviour-cloning kickstart, constant learning rate: PPO as the paper trains it")
     parser.add_argument("--tensorboard", type=Path, default=None, help="TensorBoard log directory")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args()
     if args.timesteps <= 0 or args.envs <= 0:
         sys.exit("error: --timesteps and --envs must be positive")
-    config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=args.mask)
+    scratch = args.from_scratch or args.mask
+    config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=args.mask,
+                         pretrain_states=0 if scratch else defaults.pretrain_states,
+                         lr_decay=False if scratch else defaults.lr_decay)
     result = train(config, args.out.with_suffix(""), progress_bar=not args.no_progress, tensorboard=args.tensorboard)
     ev = result.card["evaluation"]
     print(f"model {result.model_path}\ncard  {result.card_path}")
+    if result.card["pretrain"]:
+        print(f"kickstart: {result.card['pretrain']['states']} greedy-labelled states, clone agrees on "
+              f"{100 * result.card['pretrain']['agreement']:.1f} %, {result.card['pretrain']['wall_time_s']} s")
     print(f"trained {result.card['algorithm']} {config.timesteps} steps in {result.card['wall_time_s']} s "
           f"({result.card['steps_per_s']} steps/s); success {100 * ev['success_rate']:.1f} %, "
           f"mean return {ev['mean_return']:.2f} on {ev['episodes']} seeded states")

@@ -10,6 +10,17 @@ the runtime planner alike. In the MDP it never fails and out-earns the greedy ba
 drive close to traffic, which the loop's vehicle boxes, lane-changing SUMO traffic and a
 tracked spline do not forgive (README, Planner evaluation).
 
+Kickstart (``pretrain_states``, default 100 000; an addition of ours, the paper trains
+from scratch): before PPO, the actor is cloned from the greedy one-step lookahead
+(``evaluate.greedy``) and the critic fitted to returns-to-go, on the states an
+epsilon-greedy rollout of the training distribution visits (``pretrain``); PPO then
+trains as the paper says, its learning rate falling to 0 (``lr_decay``). From scratch at a
+constant rate (``pretrain_states=0, lr_decay=False``, the paper's recipe) PPO settles
+below greedy on the evaluation states (return 10.88 with seed 0, 10.70 with seed 1,
+greedy 10.96): it rarely finds the lateral gap-opening that the traffic term T pays for.
+Started from the clone it keeps that and improves on its teacher (11.17 and 11.26;
+README, Planner evaluation).
+
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
 """
@@ -24,6 +35,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import gymnasium as gym
+import numpy as np
 import torch
 from pydantic import BaseModel, ConfigDict, Field
 from sb3_contrib import MaskablePPO
@@ -33,7 +45,8 @@ from stable_baselines3.common.callbacks import EvalCallback
 from stable_baselines3.common.env_util import make_vec_env
 
 import ladfn_sumo  # noqa: F401  (registers ladfn-waypoint-v0)
-from ladfn_sumo.planning.evaluate import evaluate, ppo_policy
+from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.evaluate import evaluate, greedy, ppo_policy
 
 NET = [64, 64, 32, 32, 16, 16]  # the paper's hidden layers, actor and critic
 
@@ -60,9 +73,13 @@ class TrainConfig(BaseModel):
     # the rarer close encounters are practised often enough.
     env_config: dict = {"traffic_spread": [-12.0, 20.0], "ego_in_lane": 0.5, "same_lane": 0.5}
     normalize_reward: bool = False  # VecNormalize the returns during training
-    lr_decay: bool = False  # learning rate falls linearly to 0
+    lr_decay: bool = True  # learning rate falls linearly to 0 (steadier fine-tuning of the kickstart)
     # Safety mask (module docstring): MaskablePPO over mdp.safe_actions; False: plain PPO.
     masked: bool = False
+    # Kickstart (module docstring): states labelled by the greedy lookahead; 0: from scratch.
+    pretrain_states: int = Field(100_000, ge=0)
+    pretrain_epsilon: float = Field(0.3, ge=0.0, le=1.0)  # chance of a random action in the labelling rollout
+    pretrain_epochs: int = Field(30, ge=1)
 
 
 @dataclass(frozen=True)
@@ -91,13 +108,15 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
         policy_kwargs={"net_arch": {"pi": list(config.net), "vf": list(config.net)}, "activation_fn": torch.nn.ReLU},
         tensorboard_log=str(logs) if logs else None, verbose=0,
     )
+    start = time.perf_counter()
+    cloned = pretrain(model, config) if config.pretrain_states else None
+    pretrain_wall = time.perf_counter() - start
     best_dir = out.parent / f".{out.stem}_best"
     evaluator = MaskableEvalCallback if config.masked else EvalCallback
     callback = evaluator(eval_env, n_eval_episodes=config.eval_episodes, eval_freq=max(1, config.eval_every // config.envs),
                             best_model_save_path=str(best_dir), deterministic=True, verbose=0)
-    start = time.perf_counter()
     model.learn(total_timesteps=config.timesteps, callback=callback, progress_bar=progress_bar)
-    wall = time.perf_counter() - start
+    wall = time.perf_counter() - start  # kickstart and PPO
     best = best_dir / "best_model.zip"
     if best.exists():
         model = algo.load(best, device="cpu")
@@ -108,7 +127,8 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
         "seed": config.seed,
         "timesteps": config.timesteps,
         "wall_time_s": round(wall, 1),
-        "steps_per_s": round(config.timesteps / wall, 1),
+        "steps_per_s": round(config.timesteps / (wall - pretrain_wall), 1),  # PPO's
+        "pretrain": None if cloned is None else {**cloned, "wall_time_s": round(pretrain_wall, 1)},
         "best_eval_mean_reward": float(callback.best_mean_reward),
         "evaluation": final.as_dict(),
         "algorithm": algo.__name__,
@@ -123,6 +143,52 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     vec.close()
     eval_env.close()
     return TrainResult(out.with_suffix(".zip"), card_path, card)
+
+
+def pretrain(model: PPO | MaskablePPO, config: TrainConfig) -> dict:
+    """Kickstart (module docstring): clone the greedy lookahead into ``model``'s actor and
+    fit its critic to returns-to-go, in place. Returns the figures the card keeps."""
+    obs, labels, returns = _greedy_rollout(config)
+    obs, labels, returns = torch.as_tensor(obs), torch.as_tensor(labels), torch.as_tensor(returns)
+    policy = model.policy
+    optimizer = torch.optim.Adam(policy.parameters(), lr=1e-3)  # its own: PPO's Adam starts fresh
+    order = torch.Generator().manual_seed(config.seed)
+    for _ in range(config.pretrain_epochs):
+        for batch in torch.randperm(len(obs), generator=order).split(256):
+            values, log_prob, _ = policy.evaluate_actions(obs[batch], labels[batch])
+            loss = -log_prob.mean() + 0.5 * torch.mean((values.flatten() - returns[batch]) ** 2)
+            optimizer.zero_grad()
+            loss.backward()
+            optimizer.step()
+    with torch.no_grad():
+        agree = float((policy.get_distribution(obs).distribution.probs.argmax(dim=1) == labels).float().mean())
+    return {"states": len(obs), "agreement": round(agree, 4)}
+
+
+def _greedy_rollout(config: TrainConfig) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Whole episodes of the training distribution, each step labelled with greedy's action
+    and its return-to-go; the rollout takes a random action with ``pretrain_epsilon`` so
+    the clone also sees the states a mistake leads to."""
+    env = environment(config.env_config)
+    rng = np.random.default_rng(config.seed)
+    observations, labels, returns = [], [], []
+    obs, _ = env.reset(seed=20_000 + config.seed)
+    episode, rewards = [], []
+    while len(observations) < config.pretrain_states:
+        label = greedy(env.unwrapped.state, obs, env)
+        episode.append((obs, label))
+        explore = rng.uniform() < config.pretrain_epsilon
+        obs, reward, terminated, truncated, _ = env.step(int(rng.integers(len(mdp.ACTIONS))) if explore else label)
+        rewards.append(reward)
+        if terminated or truncated:
+            observations += [o for o, _ in episode]
+            labels += [a for _, a in episode]
+            returns += list(np.cumsum(rewards[::-1])[::-1])
+            episode, rewards = [], []
+            obs, _ = env.reset()
+    env.close()
+    return (np.asarray(observations, dtype=np.float32), np.asarray(labels, dtype=np.int64),
+            np.asarray(returns, dtype=np.float32))
 
 
 def load_model(path: Path) -> PPO | MaskablePPO:

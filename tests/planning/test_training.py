@@ -1,5 +1,6 @@
 """The training tool's function on a tiny budget: the best model, its card, clean-up, and
-the model it writes driving the runtime planner (masked and plain PPO)."""
+the model it writes driving the runtime planner (masked and plain PPO); the kickstart
+clones the greedy lookahead."""
 
 from __future__ import annotations
 
@@ -7,24 +8,27 @@ import json
 
 import numpy as np
 import pytest
+import torch
 from sb3_contrib import MaskablePPO
 from stable_baselines3 import PPO
 
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 from ladfn_sumo.planning.planner import Planner, PlannerConfig
-from ladfn_sumo.planning.training import TrainConfig, load_model, train
+from ladfn_sumo.planning.evaluate import greedy
+from ladfn_sumo.planning.training import NET, TrainConfig, environment, load_model, pretrain, train
 
 
 @pytest.mark.parametrize("masked, algorithm", [(True, MaskablePPO), (False, PPO)])
 def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
     config = TrainConfig(timesteps=512, envs=2, n_steps=64, net=[8], eval_every=128, eval_episodes=5, final_episodes=10,
-                         masked=masked)
+                         masked=masked, pretrain_states=200, pretrain_epochs=2)
     result = train(config, tmp_path / "tiny", progress_bar=False)
     card = json.loads(result.card_path.read_text())
     assert card == result.card and card["timesteps"] == 512 and card["seed"] == 0
     assert card["algorithm"] == algorithm.__name__
     assert card["evaluation"]["episodes"] == 10 and 0.0 <= card["evaluation"]["success_rate"] <= 1.0
+    assert card["pretrain"]["states"] >= 200 and 0.0 <= card["pretrain"]["agreement"] <= 1.0
     model = load_model(result.model_path)
     assert type(model) is algorithm and model.observation_space.shape == (14,)
     assert not (tmp_path / ".tiny_best").exists()  # the checkpoint folder is cleaned up
@@ -36,3 +40,35 @@ def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
         safe = mdp.safe_actions(wall, RewardConfig())
         assert not safe.all() and safe[planner.action(wall)]
     assert planner.plan(wall, 3).shape == (4, 2)
+
+
+def _agreement(model, episodes: int) -> float:
+    """How often the model's deterministic action is greedy's, along greedy's own episodes
+    from the evaluation's default states (not the training distribution's)."""
+    env = environment()
+    same = total = 0
+    for seed in range(episodes):
+        obs, _ = env.reset(seed=seed)
+        done = False
+        while not done:
+            label = greedy(env.unwrapped.state, obs, env)
+            same += int(model.predict(obs, deterministic=True)[0]) == label
+            total += 1
+            obs, _, terminated, truncated, _ = env.step(label)
+            done = terminated or truncated
+    return same / total
+
+
+def test_the_kickstart_clones_the_greedy_lookahead_deterministically():
+    config = TrainConfig(pretrain_states=3000, net=NET)
+    models = []
+    for _ in range(2):
+        model = PPO("MlpPolicy", environment(config.env_config), seed=0, device="cpu", policy_kwargs={"net_arch": list(NET)})
+        before = _agreement(model, 100)
+        cloned = pretrain(model, config)
+        models.append(model)
+    after = _agreement(models[0], 100)
+    # measured: 0.24 untrained (it mostly picks greedy's most common action), 0.91 cloned
+    assert before < 0.5 and after > 0.8 and cloned["agreement"] > 0.6
+    for a, b in zip(models[0].policy.parameters(), models[1].policy.parameters()):
+        assert torch.equal(a, b)  # same seed, same clone
