@@ -1,16 +1,16 @@
 #!/usr/bin/env python
-"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``,
-kickstarted from a behaviour clone of the greedy one-step lookahead and with a learning
-rate falling to 0. ``--from-scratch``: PPO alone at a constant learning rate, as the paper
-trains it; ``--mask``: sb3-contrib's MaskablePPO with the one-step safety mask, likewise
-from scratch (the mask and the kickstart are two answers to the same shortfall, README).
+"""Train the LADFN waypoint policy with PPO (stable-baselines3) on ``ladfn-waypoint-v0``
+as the paper does; ``--mask`` trains sb3-contrib's MaskablePPO with the one-step safety
+mask instead; ``--kickstart`` first clones the greedy one-step lookahead into the policy
+and then trains PPO with a learning rate falling to 0. The last two beat greedy in the
+MDP and collide in the closed loop (README, Planner evaluation).
 
 The defaults reproduce the shipped model (``ladfn_sumo/planning/models/ladfn_ppo.zip``):
 
     python tools/train_planner.py                          # -> the shipped model's path
     python tools/train_planner.py --timesteps 50000 --seed 3 --envs 2 --out runs/ppo_s3
     python tools/train_planner.py --mask --out runs/ppo_masked     # the safety-masked variant
-    python tools/train_planner.py --from-scratch --out runs/ppo_scratch   # no kickstart
+    python tools/train_planner.py --kickstart --out runs/ppo_kickstart   # the kickstarted variant
 
 Writes ``OUT.zip`` (the best model by periodic evaluation) and ``OUT.json`` (config, seed,
 timesteps, wall time, evaluation on 1 000 seeded states). TensorBoard logs go to
@@ -29,7 +29,7 @@ SHIPPED = ROOT / "ladfn_sumo" / "planning" / "models" / "ladfn_ppo"
 
 
 def main() -> None:
-    from ladfn_sumo.planning.training import TrainConfig, train
+    from ladfn_sumo.planning.training import KICKSTART, TrainConfig, train
 
     defaults = TrainConfig()
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -38,16 +38,14 @@ def main() -> None:
     parser.add_argument("--envs", type=int, default=defaults.envs, help="parallel environments")
     parser.add_argument("--out", type=Path, default=SHIPPED, help="output path without suffix")
     parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask, from scratch (see README: it collides in the closed loop)")
-    parser.add_argument("--from-scratch", action="store_true", help="no behaviour-cloning kickstart, constant learning rate: PPO as the paper trains it")
+    parser.add_argument("--kickstart", action="store_true", help="clone the greedy lookahead first, then PPO with a decaying learning rate (see README: it collides in scene 2)")
     parser.add_argument("--tensorboard", type=Path, default=None, help="TensorBoard log directory")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args()
     if args.timesteps <= 0 or args.envs <= 0:
         sys.exit("error: --timesteps and --envs must be positive")
-    scratch = args.from_scratch or args.mask
     config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=args.mask,
-                         pretrain_states=0 if scratch else defaults.pretrain_states,
-                         lr_decay=False if scratch else defaults.lr_decay)
+                         **(KICKSTART if args.kickstart else {}))
     result = train(config, args.out.with_suffix(""), progress_bar=not args.no_progress, tensorboard=args.tensorboard)
     ev = result.card["evaluation"]
     print(f"model {result.model_path}\ncard  {result.card_path}")

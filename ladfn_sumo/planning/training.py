@@ -10,16 +10,16 @@ the runtime planner alike. In the MDP it never fails and out-earns the greedy ba
 drive close to traffic, which the loop's vehicle boxes, lane-changing SUMO traffic and a
 tracked spline do not forgive (README, Planner evaluation).
 
-Kickstart (``pretrain_states``, default 100 000; an addition of ours, the paper trains
-from scratch): before PPO, the actor is cloned from the greedy one-step lookahead
+Kickstart (``pretrain_states``, ``--kickstart``; an option of ours, not the paper's, and
+not the default): before PPO, the actor is cloned from the greedy one-step lookahead
 (``evaluate.greedy``) and the critic fitted to returns-to-go, on the states an
 epsilon-greedy rollout of the training distribution visits (``pretrain``); PPO then
-trains as the paper says, its learning rate falling to 0 (``lr_decay``). From scratch at a
-constant rate (``pretrain_states=0, lr_decay=False``, the paper's recipe) PPO settles
-below greedy on the evaluation states (return 10.88 with seed 0, 10.70 with seed 1,
-greedy 10.96): it rarely finds the lateral gap-opening that the traffic term T pays for.
-Started from the clone it keeps that and improves on its teacher (11.17 and 11.26;
-README, Planner evaluation).
+trains as the paper says, with ``lr_decay``. From scratch (the default, the paper's
+recipe) PPO settles below greedy on the evaluation states (return 10.88 with seed 0,
+10.70 with seed 1, greedy 10.96): it rarely finds the lateral gap-opening that the
+traffic term T pays for. Kickstarted it keeps that and improves on its teacher (11.17
+and 11.26), but it also inherits greedy's closeness to traffic: in scene 2 it drives
+into the van in the next lane, as greedy does (README, Planner evaluation).
 
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
@@ -49,6 +49,7 @@ from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.evaluate import evaluate, greedy, ppo_policy
 
 NET = [64, 64, 32, 32, 16, 16]  # the paper's hidden layers, actor and critic
+KICKSTART = {"pretrain_states": 100_000, "lr_decay": True}  # the kickstart's settings (--kickstart)
 
 
 class TrainConfig(BaseModel):
@@ -73,11 +74,11 @@ class TrainConfig(BaseModel):
     # the rarer close encounters are practised often enough.
     env_config: dict = {"traffic_spread": [-12.0, 20.0], "ego_in_lane": 0.5, "same_lane": 0.5}
     normalize_reward: bool = False  # VecNormalize the returns during training
-    lr_decay: bool = True  # learning rate falls linearly to 0 (steadier fine-tuning of the kickstart)
+    lr_decay: bool = False  # learning rate falls linearly to 0 (the kickstart's: steadier fine-tuning)
     # Safety mask (module docstring): MaskablePPO over mdp.safe_actions; False: plain PPO.
     masked: bool = False
     # Kickstart (module docstring): states labelled by the greedy lookahead; 0: from scratch.
-    pretrain_states: int = Field(100_000, ge=0)
+    pretrain_states: int = Field(0, ge=0)
     pretrain_epsilon: float = Field(0.3, ge=0.0, le=1.0)  # chance of a random action in the labelling rollout
     pretrain_epochs: int = Field(30, ge=1)
 

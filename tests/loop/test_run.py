@@ -106,10 +106,10 @@ def test_help_has_examples():
     assert done.returncode == 0 and "examples:" in done.stdout and "--lidar-range" in done.stdout
 
 
-@pytest.mark.parametrize("scene", ["scene3", "scene5"])
+@pytest.mark.parametrize("scene", ["scene2", "scene3", "scene5"])
 def test_the_shipped_planner_drives_the_traffic_scenes_to_the_goal(tmp_path, scene):
     """The planner's MDP success does not guarantee the loop's (README, Planner evaluation:
-    a safety-masked model wins the MDP and collides here), so the shipped model is held to
-    the two scenes with traffic around the ego, whole runs."""
+    a safety-masked model wins the MDP and collides in scenes 3 and 5, a kickstarted one in
+    scene 2), so the shipped model is held to the three scenes with traffic, whole runs."""
     m = _run(ROOT / "scenarios" / f"{scene}.sumocfg", tmp_path / scene, "--method", "ladfn")
     assert m["end_reason"] == "goal" and not m["collision"]
