@@ -18,8 +18,8 @@ trains as the paper says, with ``lr_decay``. From scratch (the default, the pape
 recipe) PPO settles below greedy on the evaluation states (return 10.88 with seed 0,
 10.70 with seed 1, greedy 10.96): it rarely finds the lateral gap-opening that the
 traffic term T pays for. Kickstarted it keeps that and improves on its teacher (11.17
-and 11.26), but it also inherits greedy's closeness to traffic: in scene 2 it drives
-into the van in the next lane, as greedy does (README, Planner evaluation).
+and 11.26), but it also inherits greedy's closeness to traffic: in scene 2 it changes
+into the van's lane right behind it and runs into its back (README, Planner evaluation).
 
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
