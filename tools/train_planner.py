@@ -37,7 +37,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--envs", type=int, default=defaults.envs, help="parallel environments")
     parser.add_argument("--out", type=Path, default=SHIPPED, help="output path without suffix")
-    parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask, from scratch (see README: it collides in the closed loop)")
+    parser.add_argument("--mask", action="store_true", help="MaskablePPO with the one-step safety mask (see README: it collides in the closed loop)")
     parser.add_argument("--kickstart", action="store_true", help="clone the greedy lookahead first, then PPO with a decaying learning rate (see README: it collides in scene 2)")
     parser.add_argument("--tensorboard", type=Path, default=None, help="TensorBoard log directory")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
