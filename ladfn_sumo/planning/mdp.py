@@ -87,15 +87,13 @@ class Outcome:
 def transition(state: PlannerState, action: int) -> PlannerState:
     """One planner step: the ego jumps to its waypoint, traffic keeps its speed."""
     ax, ay = ACTIONS[action]
-    moved = state.traffic.copy()
-    moved[:, 0] += moved[:, 2]
-    return replace(state, x_e=state.x_e + ax, y_e=state.y_e + ay, traffic=moved)
+    return replace(state, x_e=state.x_e + ax, y_e=state.y_e + ay, traffic=_advance(state.traffic))
 
 
 def step(state: PlannerState, action: int, config: RewardConfig, cruise: float) -> Outcome:
     """Transition and reward of one step; ``cruise`` is the reference speed a_ref [m/step]."""
     nxt = transition(state, action)
-    collided = bool(np.any(_distances(nxt) < config.collision_distance))
+    collided = bool(_collides(np.asarray(nxt.x_e), np.asarray(nxt.y_e), nxt.traffic, config))
     departed = not bool(_on_road(nxt, nxt.y_e, config))
     return Outcome(nxt, reward_terms(state, nxt, action, config, cruise, collided, departed), collided, departed)
 
@@ -105,9 +103,7 @@ def safe_actions(state: PlannerState, config: RewardConfig) -> np.ndarray:
     them when none does), the same tests as ``step``'s, for every action at once."""
     moves = np.asarray(ACTIONS)
     x, y = state.x_e + moves[:, 0], state.y_e + moves[:, 1]
-    tx, ty = state.traffic[:, 0] + state.traffic[:, 2], state.traffic[:, 1]
-    collided = (np.hypot(x[:, None] - tx[None, :], y[:, None] - ty[None, :]) < config.collision_distance).any(axis=1)
-    safe = _on_road(state, y, config) & ~collided
+    safe = _on_road(state, y, config) & ~_collides(x, y, _advance(state.traffic), config)
     return safe if safe.any() else np.ones(len(ACTIONS), dtype=bool)
 
 
@@ -142,6 +138,19 @@ def traffic_reward(before: PlannerState, after: PlannerState, ax: float, near: n
     speed = np.abs(ax - before.traffic[near, 2])
     gap = np.abs(after.traffic[near, 1] - after.y_e) - np.abs(before.traffic[near, 1] - before.y_e)
     return float(np.sum(config.K3 * speed + config.K4 * gap))
+
+
+def _advance(traffic: np.ndarray) -> np.ndarray:
+    """Traffic one step on: each vehicle moves its speed along X and keeps its lane."""
+    moved = traffic.copy()
+    moved[:, 0] += moved[:, 2]
+    return moved
+
+
+def _collides(x: np.ndarray, y: np.ndarray, traffic: np.ndarray, config: RewardConfig) -> np.ndarray:
+    """Whether ego position(s) (x, y) come closer than ``collision_distance`` to any vehicle."""
+    gaps = np.hypot(x[..., None] - traffic[:, 0], y[..., None] - traffic[:, 1])
+    return (gaps < config.collision_distance).any(axis=-1)
 
 
 def _on_road(state: PlannerState, y, config: RewardConfig):

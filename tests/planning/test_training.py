@@ -61,12 +61,10 @@ def _agreement(model, episodes: int) -> float:
 
 def test_the_kickstart_clones_the_greedy_lookahead_deterministically():
     config = TrainConfig(pretrain_states=3000, net=NET)
-    models = []
-    for _ in range(2):
-        model = PPO("MlpPolicy", environment(config.env_config), seed=0, device="cpu", policy_kwargs={"net_arch": list(NET)})
-        before = _agreement(model, 100)
-        cloned = pretrain(model, config)
-        models.append(model)
+    models = [PPO("MlpPolicy", environment(config.env_config), seed=0, device="cpu", policy_kwargs={"net_arch": list(NET)})
+              for _ in range(2)]
+    before = _agreement(models[0], 100)
+    cloned = [pretrain(model, config) for model in models][0]
     after = _agreement(models[0], 100)
     # measured: 0.24 untrained (it mostly picks greedy's most common action), 0.91 cloned
     assert before < 0.5 and after > 0.8 and cloned["agreement"] > 0.6
