@@ -52,15 +52,15 @@ def bench(scenario_path: Path, engine: str, threads: int, sweeps: int) -> dict[s
         world, lidar = sim.world, sim.lidar
         world.set_vehicles = watch.wrap("vehicle update", world.set_vehicles)
         world._caster.cast = watch.wrap("static cast", world._caster.cast)
-        original_boxes = world_module._ray_boxes
-        world_module._ray_boxes = watch.wrap("vehicle boxes", original_boxes)
+        original_boxes = world_module._finish_hits
+        world_module._finish_hits = watch.wrap("vehicle boxes", original_boxes)
         lidar.scan = watch.wrap("sweep", lidar.scan)
         points = []
         try:
             for k in range(1, sweeps + 1):
                 points.append(len(sim.tick(ego.pose(0.1 * k)).scan))
         finally:
-            world_module._ray_boxes = original_boxes
+            world_module._finish_hits = original_boxes
     sweep = watch.median_ms("sweep")
     cast = watch.median_ms("static cast") + watch.median_ms("vehicle boxes")
     return {

@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from scipy.spatial.transform import Rotation
 
@@ -78,6 +79,12 @@ class Lidar:
         self.rng = rng
         self.elevations = np.radians(np.linspace(config.fov_down, config.fov_up, config.channels))
         self.column_time = np.arange(config.columns) / config.columns  # [0, 1)
+        # What does not change between sweeps: each column's azimuth step (clockwise from
+        # above), the beams' elevations, and each ray's ring and firing time.
+        step = -2.0 * np.pi * self.column_time
+        self._column_cos, self._column_sin = np.cos(step), np.sin(step)
+        self._ring = np.tile(np.arange(config.channels, dtype=np.uint8), config.columns)
+        self._time = np.repeat(self.column_time, config.channels)
 
     def mount(self) -> np.ndarray:
         """Sensor pose in the vehicle frame (vehicle origin: box centre on the ground)."""
@@ -87,36 +94,84 @@ class Lidar:
 
     def local_directions(self, phase: float) -> np.ndarray:
         """(columns, channels, 3) unit ray directions in the sensor frame."""
-        azimuth = phase - 2.0 * np.pi * self.column_time  # clockwise from above
-        ce, se = np.cos(self.elevations), np.sin(self.elevations)
-        ca, sa = np.cos(azimuth)[:, None], np.sin(azimuth)[:, None]
-        return np.stack([ca * ce, sa * ce, np.broadcast_to(se, (len(azimuth), len(ce)))], axis=-1)
-
-    def column_poses(self, start: np.ndarray, end: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Rotation (columns, 3, 3) and position (columns, 3) of the sensor at each firing."""
-        n = len(self.column_time)
-        if not self.config.rolling_shutter:
-            return np.broadcast_to(end[:3, :3], (n, 3, 3)), np.broadcast_to(end[:3, 3], (n, 3))
-        # Slerp: the start rotation turned by a growing fraction of the relative rotation.
-        turn = Rotation.from_matrix(start[:3, :3].T @ end[:3, :3]).as_rotvec()
-        rot = start[:3, :3] @ Rotation.from_rotvec(self.column_time[:, None] * turn).as_matrix()
-        pos = start[:3, 3] + self.column_time[:, None] * (end[:3, 3] - start[:3, 3])
-        return rot, pos
+        return _local_directions(np.cos(phase), np.sin(phase), self._column_cos, self._column_sin, self.elevations)
 
     def scan(self, start: np.ndarray, end: np.ndarray) -> Scan:
         """One sweep fired while the sensor moves from world pose ``start`` to ``end``."""
         cfg = self.config
         phase = self.rng.uniform(0.0, 2.0 * np.pi) if cfg.random_phase else 0.0
         local = self.local_directions(phase)
-        rot, pos = self.column_poses(start, end)
-        directions = np.matmul(local, rot.transpose(0, 2, 1)).reshape(-1, 3)
-        origins = np.repeat(pos, cfg.channels, axis=0)
+        if cfg.rolling_shutter:  # slerp: the start rotation turned by a growing part of the turn
+            turn = Rotation.from_matrix(start[:3, :3].T @ end[:3, :3]).as_rotvec()
+            origins, directions = _world_rays(local, self.column_time, start, turn, end[:3, 3] - start[:3, 3])
+        else:
+            origins, directions = _world_rays(local, np.ones(len(self.column_time)), end, np.zeros(3), np.zeros(3))
         hits = self.world.cast(origins, directions, cfg.range)
-        distance = hits.distance + self.rng.normal(0.0, cfg.noise_std, len(hits.distance))
-        keep = np.isfinite(distance) & (distance > cfg.min_range)
-        if cfg.dropout > 0:
-            keep &= self.rng.random(len(distance)) >= cfg.dropout
-        ring = np.tile(np.arange(cfg.channels, dtype=np.uint8), len(self.column_time))
-        time = np.repeat(self.column_time, cfg.channels)
-        points = local.reshape(-1, 3)[keep] * distance[keep, None]
-        return Scan(points, ring[keep], time[keep], hits.label[keep], hits.actor[keep], hits.actor_ids)
+        noise = self.rng.normal(0.0, cfg.noise_std, len(hits.distance))
+        lost = self.rng.random(len(hits.distance)) < cfg.dropout if cfg.dropout > 0 else np.zeros(len(noise), dtype=bool)
+        keep, points = _returns(local.reshape(-1, 3), hits.distance, noise, lost, cfg.min_range)
+        return Scan(points, self._ring[keep], self._time[keep], hits.label[keep], hits.actor[keep], hits.actor_ids)
+
+
+@njit(cache=True)
+def _local_directions(cos_phase, sin_phase, column_cos, column_sin, elevations):
+    out = np.empty((len(column_cos), len(elevations), 3))
+    for k in range(len(column_cos)):
+        ca = cos_phase * column_cos[k] - sin_phase * column_sin[k]  # cos(phase + step_k)
+        sa = sin_phase * column_cos[k] + cos_phase * column_sin[k]
+        for j in range(len(elevations)):
+            ce, se = np.cos(elevations[j]), np.sin(elevations[j])
+            out[k, j, 0], out[k, j, 1], out[k, j, 2] = ca * ce, sa * ce, se
+    return out
+
+
+@njit(cache=True)
+def _world_rays(local, fraction, start, turn, travel):
+    """World origin and direction of every ray: column k fires from the start pose turned
+    by ``fraction[k]`` of ``turn`` (a rotation vector in the start frame) and moved by
+    that fraction of ``travel`` (world frame)."""
+    columns, channels = local.shape[0], local.shape[1]
+    origins = np.empty((columns * channels, 3))
+    directions = np.empty((columns * channels, 3))
+    angle = np.sqrt(turn[0] ** 2 + turn[1] ** 2 + turn[2] ** 2)
+    kx, ky, kz = 0.0, 0.0, 1.0
+    if angle > 1e-12:
+        kx, ky, kz = turn[0] / angle, turn[1] / angle, turn[2] / angle
+    rot = np.empty((3, 3))
+    for c in range(columns):
+        f = fraction[c]
+        co, si = np.cos(f * angle), np.sin(f * angle)
+        v = 1.0 - co  # Rodrigues, R = I cos + [k]x sin + k k^T (1 - cos); then start R
+        turned = np.array([[co + kx * kx * v, kx * ky * v - kz * si, kx * kz * v + ky * si],
+                           [ky * kx * v + kz * si, co + ky * ky * v, ky * kz * v - kx * si],
+                           [kz * kx * v - ky * si, kz * ky * v + kx * si, co + kz * kz * v]])
+        for i in range(3):
+            for j in range(3):
+                rot[i, j] = start[i, 0] * turned[0, j] + start[i, 1] * turned[1, j] + start[i, 2] * turned[2, j]
+        for ch in range(channels):
+            r = c * channels + ch
+            dx, dy, dz = local[c, ch, 0], local[c, ch, 1], local[c, ch, 2]
+            for i in range(3):
+                directions[r, i] = rot[i, 0] * dx + rot[i, 1] * dy + rot[i, 2] * dz
+                origins[r, i] = start[i, 3] + f * travel[i]
+    return origins, directions
+
+
+@njit(cache=True)
+def _returns(local, distance, noise, lost, min_range):
+    """Which rays return (hit, beyond ``min_range`` after noise, not lost) and their points
+    in the sensor frame of their firing instants."""
+    keep = np.empty(len(distance), dtype=np.bool_)
+    n = 0
+    for i in range(len(distance)):
+        d = distance[i] + noise[i]
+        keep[i] = np.isfinite(d) and d > min_range and not lost[i]
+        n += keep[i]
+    points = np.empty((n, 3))
+    j = 0
+    for i in range(len(distance)):
+        if keep[i]:
+            d = distance[i] + noise[i]
+            points[j, 0], points[j, 1], points[j, 2] = local[i, 0] * d, local[i, 1] * d, local[i, 2] * d
+            j += 1
+    return keep, points

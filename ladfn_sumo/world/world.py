@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Literal, Sequence
 
 import numpy as np
+from numba import njit
 from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.simulation.vehicles import VehicleBox
@@ -19,6 +20,7 @@ from ladfn_sumo.world.casting import make_caster
 from ladfn_sumo.world.labels import Label
 from ladfn_sumo.world.static import StaticScene
 
+VEHICLE = np.uint8(Label.VEHICLE)
 TALL_VEHICLE = 2.2  # [m] above this a vehicle is a single box
 CLEARANCE = 0.25  # [m] ground clearance of the body
 
@@ -69,21 +71,11 @@ class World:
     def cast(self, origins: np.ndarray, directions: np.ndarray, max_range: float) -> Hits:
         """First hits within ``max_range`` of unit-direction rays from world-frame origins."""
         distance, face = self._caster.cast(origins - self.origin, directions)
-        label = np.where(face >= 0, self.scene.labels[np.maximum(face, 0)], Label.NONE).astype(np.uint8)
+        label = np.full(len(distance), Label.NONE, dtype=np.uint8)
         actor = np.full(len(distance), -1, dtype=np.int32)
-        for vehicle in self._vehicles_near(origins, max_range):
-            rays = _rays_near_sphere(origins, directions, *self._spheres[vehicle])
-            if not len(rays):
-                continue
-            boxes = np.flatnonzero(self._box_actor == vehicle)
-            t, _ = _ray_boxes(origins[rays], directions[rays], self._boxes[boxes])
-            closer = t < distance[rays]
-            hit = rays[closer]
-            distance[hit] = t[closer]
-            label[hit] = Label.VEHICLE
-            actor[hit] = vehicle
-        beyond = distance > max_range
-        distance[beyond], label[beyond], actor[beyond] = np.inf, Label.NONE, -1
+        near = self._vehicles_near(origins, max_range)
+        _finish_hits(origins, directions, max_range, distance, face, self.scene.labels, self._spheres[near],
+                     self._boxes, self._box_actor, near.astype(np.int32), label, actor)
         return Hits(distance, label, actor, self.actor_ids)
 
     def _vehicles_near(self, origins: np.ndarray, max_range: float) -> np.ndarray:
@@ -93,6 +85,57 @@ class World:
         centre, spread = 0.5 * (low + high), 0.5 * float(np.linalg.norm(high - low))
         reach = max_range + spread + self._spheres[:, 3]
         return np.flatnonzero(np.linalg.norm(self._spheres[:, :2] - centre, axis=1) < reach)
+
+
+@njit(cache=True)
+def _finish_hits(origins, directions, max_range, distance, face, labels, spheres, boxes, box_actor, near, label, actor):
+    """Static labels of the hit triangles, then each ray against the vehicles near the
+    sensor: a bounding sphere per vehicle culls the rays, the slab method intersects the
+    oriented boxes of its parts; a closer vehicle hit replaces the static one. Hits beyond
+    ``max_range`` become misses."""
+    for i in range(len(distance)):
+        if face[i] >= 0:
+            label[i] = labels[face[i]]
+        ox, oy, oz = origins[i, 0], origins[i, 1], origins[i, 2]
+        dx, dy, dz = directions[i, 0], directions[i, 1], directions[i, 2]
+        for v in range(len(near)):
+            rx, ry, rz = spheres[v, 0] - ox, spheres[v, 1] - oy, spheres[v, 2] - oz
+            along = rx * dx + ry * dy + rz * dz
+            radius = spheres[v, 3]
+            if along < -radius or rx * rx + ry * ry + rz * rz - along * along >= radius * radius:
+                continue
+            for b in range(len(boxes)):
+                if box_actor[b] != near[v]:
+                    continue
+                t = _slab(ox, oy, oz, dx, dy, dz, boxes[b])
+                if t < distance[i]:
+                    distance[i] = t
+                    label[i] = VEHICLE
+                    actor[i] = near[v]
+        if not distance[i] <= max_range:
+            distance[i] = np.inf
+            label[i] = 0
+            actor[i] = -1
+
+
+@njit(cache=True, inline="always")
+def _slab(ox, oy, oz, dx, dy, dz, box):
+    """Entry distance of a ray into an oriented box (cx, cy, cz, yaw, half extents); inf
+    when it misses or starts inside."""
+    c, s = np.cos(box[3]), np.sin(box[3])
+    px, py, pz = ox - box[0], oy - box[1], oz - box[2]
+    o = (c * px + s * py, -s * px + c * py, pz)  # the box frame
+    d = (c * dx + s * dy, -s * dx + c * dy, dz)
+    near, far = -np.inf, np.inf
+    for a in range(3):
+        half = box[4 + a]
+        if d[a] == 0.0:
+            if abs(o[a]) > half:
+                return np.inf
+            continue
+        t1, t2 = (-half - o[a]) / d[a], (half - o[a]) / d[a]
+        near, far = max(near, min(t1, t2)), min(far, max(t1, t2))
+    return near if far >= near and near > 0.0 else np.inf
 
 
 def vehicle_parts(v: VehicleBox) -> list[tuple[float, ...]]:
@@ -136,46 +179,3 @@ def _local_parts(length: float, width: float, height: float) -> list[tuple[float
         mirror_x, mirror_z = front, belt + 0.1
     parts += [(mirror_x, sy * (hw + 0.12), mirror_z, 0.08, 0.1, 0.07) for sy in (1, -1)]
     return parts
-
-
-def _rays_near_sphere(origins: np.ndarray, directions: np.ndarray, x: float, y: float, z: float, radius: float) -> np.ndarray:
-    """Indices of the rays passing within ``radius`` of (x, y, z) ahead of their origin."""
-    rel = np.array([x, y, z]) - origins
-    along = np.einsum("ij,ij->i", rel, directions)
-    miss2 = np.einsum("ij,ij->i", rel, rel) - along**2
-    return np.flatnonzero((miss2 < radius * radius) & (along > -radius))
-
-
-def _ray_boxes(origins: np.ndarray, directions: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Nearest entry distance over oriented boxes (slab method) and which box; inf: none.
-
-    Each box first culls the rays that miss its bounding sphere, so the slab test runs
-    only on the few rays that pass near a vehicle."""
-    best = np.full(len(origins), np.inf)
-    which = np.zeros(len(origins), dtype=np.int64)
-    o_dot_d = np.einsum("ij,ij->i", origins, directions)
-    o_dot_o = np.einsum("ij,ij->i", origins, origins)
-    for k, (cx, cy, cz, yaw, *half) in enumerate(boxes):
-        centre = np.array([cx, cy, cz])
-        along = directions @ centre - o_dot_d  # ray parameter closest to the centre
-        dist2 = o_dot_o - 2.0 * (origins @ centre) + centre @ centre
-        reach2 = float(np.dot(half, half))
-        near = np.flatnonzero((dist2 - along**2 < reach2) & (along > -np.sqrt(reach2)))
-        if not len(near):
-            continue
-        t = _slab(origins[near] - centre, directions[near], yaw, np.asarray(half))
-        closer = t < best[near]
-        best[near[closer]], which[near[closer]] = t[closer], k
-    return best, which
-
-
-def _slab(rel: np.ndarray, directions: np.ndarray, yaw: float, half: np.ndarray) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    rotate = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])  # box frame <- world
-    o, d = rel @ rotate, directions @ rotate
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = 1.0 / d
-        t1, t2 = (-half - o) * inv, (half - o) * inv
-    t_near = np.nanmax(np.minimum(t1, t2), axis=1)
-    t_far = np.nanmin(np.maximum(t1, t2), axis=1)
-    return np.where((t_far >= t_near) & (t_near > 0.0), t_near, np.inf)
