@@ -38,37 +38,36 @@ class Features:
     less_flat: np.ndarray
 
 
+@njit(cache=True)
 def curvature(ring: np.ndarray) -> np.ndarray:
     """LOAM curvature of each point of one ring (nan within 5 of the ends)."""
-    out = np.full(len(ring), np.nan)
-    if len(ring) <= 2 * HALF_WINDOW:
-        return out
-    cumulative = np.vstack([np.zeros(3), np.cumsum(ring, axis=0)])
-    window = cumulative[2 * HALF_WINDOW + 1:] - cumulative[: -2 * HALF_WINDOW - 1]
-    centre = ring[HALF_WINDOW:-HALF_WINDOW]
-    diff = window - (2 * HALF_WINDOW + 1) * centre  # the sum without p_i, minus 10 p_i
-    out[HALF_WINDOW:-HALF_WINDOW] = np.einsum("ij,ij->i", diff, diff)
+    n = len(ring)
+    out = np.full(n, np.nan)
+    for i in range(HALF_WINDOW, n - HALF_WINDOW):
+        dx, dy, dz = 0.0, 0.0, 0.0
+        for j in range(i - HALF_WINDOW, i + HALF_WINDOW + 1):
+            dx += ring[j, 0]
+            dy += ring[j, 1]
+            dz += ring[j, 2]
+        k = 2 * HALF_WINDOW + 1  # the sum without p_i, minus 10 p_i
+        dx, dy, dz = dx - k * ring[i, 0], dy - k * ring[i, 1], dz - k * ring[i, 2]
+        out[i] = dx * dx + dy * dy + dz * dz
     return out
 
 
+@njit(cache=True)
 def unreliable(ring: np.ndarray) -> np.ndarray:
     """LOAM's rejected points: the near side of an occlusion edge and points on
     surfaces nearly parallel to the beam."""
-    if len(ring) < 2 * HALF_WINDOW + 2:
-        return np.zeros(len(ring), dtype=bool)
-    depth = np.linalg.norm(ring, axis=1)
-    step = ring[1:] - ring[:-1]
-    step2 = np.einsum("ij,ij->i", step, step)  # |p_{i+1} - p_i|^2
-    bad = _occluded(ring, depth, step2)
-    before = np.r_[np.inf, step2]  # |p_i - p_{i-1}|^2
-    after = np.r_[step2, np.inf]
-    return bad | ((after > 2e-4 * depth**2) & (before > 2e-4 * depth**2))
-
-
-@njit(cache=True)
-def _occluded(ring, depth, step2):
-    bad = np.zeros(len(ring), dtype=np.bool_)
-    for i in range(HALF_WINDOW, len(ring) - HALF_WINDOW - 1):
+    n = len(ring)
+    bad = np.zeros(n, dtype=np.bool_)
+    if n < 2 * HALF_WINDOW + 2:
+        return bad
+    depth = np.sqrt(ring[:, 0] ** 2 + ring[:, 1] ** 2 + ring[:, 2] ** 2)
+    step2 = np.empty(n - 1)  # |p_{i+1} - p_i|^2
+    for i in range(n - 1):
+        step2[i] = (ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2 + (ring[i + 1, 2] - ring[i, 2]) ** 2
+    for i in range(HALF_WINDOW, n - HALF_WINDOW - 1):
         if step2[i] <= 0.1:
             continue
         d1, d2 = depth[i], depth[i + 1]
@@ -80,36 +79,48 @@ def _occluded(ring, depth, step2):
             gap = np.sqrt(np.sum((ring[i + 1] * d1 / d2 - ring[i]) ** 2)) / d1
             if gap < 0.1:
                 bad[i + 1: i + HALF_WINDOW + 2] = True
+    for i in range(n):
+        before = step2[i - 1] if i > 0 else np.inf
+        after = step2[i] if i < n - 1 else np.inf
+        if after > 2e-4 * depth[i] ** 2 and before > 2e-4 * depth[i] ** 2:
+            bad[i] = True
     return bad
 
 
 def extract(points: np.ndarray, ring: np.ndarray) -> Features:
     """Edge and planar features of a sweep whose points are in firing order."""
-    picks: dict[str, list[np.ndarray]] = {"sharp": [], "less_sharp": [], "flat": [], "less_flat": []}
-    for r in np.unique(ring):
-        index = np.flatnonzero(ring == r)
-        for name, chosen in _ring_features(points[index]).items():
-            picks[name].append(index[chosen])
-    return Features(**{k: np.concatenate(v) if v else np.zeros(0, dtype=np.int64) for k, v in picks.items()})
+    order = np.argsort(ring, kind="stable")  # each ring's points, still in firing order
+    bounds = np.searchsorted(ring[order], np.arange(int(ring.max()) + 2 if len(ring) else 1))
+    label = _label_rings(np.ascontiguousarray(points[order], dtype=np.float64), bounds)
+    pick = {name: order[test(label)] for name, test in (  # grouped by ring, as A-LOAM's clouds
+        ("sharp", lambda l: l == 2), ("less_sharp", lambda l: (l == 1) | (l == 2)),
+        ("flat", lambda l: l == -1), ("less_flat", lambda l: (l == -1) | (l == 0)))}
+    return Features(**pick)
 
 
-def _ring_features(ring: np.ndarray) -> dict[str, np.ndarray]:
-    start, end = HALF_WINDOW, len(ring) - HALF_WINDOW  # [start, end) has a curvature
-    if end - start < SECTORS:
-        empty = np.zeros(0, dtype=np.int64)
-        return {"sharp": empty, "less_sharp": empty, "flat": empty, "less_flat": empty}
-    c = curvature(ring)
-    picked = unreliable(ring) | np.isnan(c)
-    step2 = np.r_[np.einsum("ij,ij->i", np.diff(ring, axis=0), np.diff(ring, axis=0)), np.inf]
-    label = _select(np.nan_to_num(c), picked, step2, start, end)
-    valid = np.zeros(len(ring), dtype=bool)
-    valid[start:end] = True
-    return {
-        "sharp": np.flatnonzero(label == 2),
-        "less_sharp": np.flatnonzero(label >= 1),
-        "flat": np.flatnonzero(label == -1),
-        "less_flat": np.flatnonzero(valid & (label <= 0)),
-    }
+@njit(cache=True)
+def _label_rings(points, bounds):
+    """Per point: 2 sharp, 1 less sharp, -1 flat, 0 less flat, -2 neither (too close to a
+    ring's ends); ``points`` sorted by ring, ring r in [bounds[r], bounds[r + 1])."""
+    label = np.full(len(points), -2, dtype=np.int8)
+    for r in range(len(bounds) - 1):
+        ring = points[bounds[r]:bounds[r + 1]]
+        start, end = HALF_WINDOW, len(ring) - HALF_WINDOW  # [start, end) has a curvature
+        if end - start < SECTORS:
+            continue
+        c = curvature(ring)
+        picked = unreliable(ring)
+        step2 = np.full(len(ring), np.inf)
+        for i in range(len(ring) - 1):
+            step2[i] = (ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2 + (ring[i + 1, 2] - ring[i, 2]) ** 2
+        for i in range(len(ring)):
+            if np.isnan(c[i]):
+                picked[i] = True
+                c[i] = 0.0
+        found = _select(c, picked, step2, start, end)
+        for i in range(start, end):
+            label[bounds[r] + i] = found[i]
+    return label
 
 
 @njit(cache=True)
@@ -164,3 +175,32 @@ def feature_centroid(lateral: np.ndarray, scale: float) -> float:
     if len(lateral) == 0:
         return 0.0
     return float(np.clip(np.mean(lateral) / scale, -1.0, 1.0))
+
+
+def ground_mask(points: np.ndarray, ring: np.ndarray, columns: int, ground_rings: int,
+                max_slope: float = np.radians(10.0)) -> np.ndarray:
+    """LeGO-LOAM's ground segmentation (Shan & Englot, IROS 2018): in each column of the
+    range image, two returns of consecutive beams among the lowest ``ground_rings`` are
+    ground when the line between them rises less than ``max_slope`` [rad]."""
+    azimuth = np.arctan2(points[:, 1], points[:, 0]) % (2.0 * np.pi)
+    column = np.rint(azimuth * (columns / (2.0 * np.pi))).astype(np.int64) % columns
+    return _ground(points, ring.astype(np.int64), column, columns, ground_rings, np.tan(max_slope))
+
+
+@njit(cache=True)
+def _ground(points, ring, column, columns, ground_rings, max_tan):
+    image = np.full((columns, ground_rings + 1), -1, dtype=np.int64)
+    for i in range(len(points)):
+        if ring[i] <= ground_rings:
+            image[column[i], ring[i]] = i
+    mask = np.zeros(len(points), dtype=np.bool_)
+    for c in range(columns):
+        for r in range(ground_rings):
+            lower, upper = image[c, r], image[c, r + 1]
+            if lower < 0 or upper < 0:
+                continue
+            d = points[upper] - points[lower]
+            if abs(d[2]) <= max_tan * np.sqrt(d[0] * d[0] + d[1] * d[1]):
+                mask[lower] = True
+                mask[upper] = True
+    return mask
