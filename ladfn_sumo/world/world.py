@@ -49,9 +49,9 @@ class World:
         # Cast in a local frame at the world's corner: float32 stays precise on big maps.
         self.origin = scene.vertices.min(axis=0)
         self._caster = make_caster(casting.engine, scene.vertices - self.origin, scene.faces, casting.threads)
-        self._boxes = np.zeros((0, 7))  # cx, cy, cz, yaw, half length, half width, half height
-        self._box_actor = np.zeros(0, dtype=np.int32)
-        self._spheres = np.zeros((0, 4))
+        self._boxes = np.zeros((0, 8))  # cx, cy, cz, cos yaw, sin yaw, half length, half width, half height
+        self._first_box = np.zeros(1, dtype=np.int64)  # vehicle i owns boxes first_box[i]:first_box[i + 1]
+        self._hulls = np.zeros((0, 8))  # one box around each vehicle's parts, as the boxes
         self.actor_ids: tuple[str, ...] = ()
 
     def set_vehicles(self, vehicles: Sequence[VehicleBox]) -> None:
@@ -61,57 +61,58 @@ class World:
             for row in vehicle_parts(vehicle):
                 rows.append(row)
                 owners.append(index)
-        self._boxes = np.asarray(rows, dtype=float).reshape(-1, 7)
-        self._box_actor = np.asarray(owners, dtype=np.int32)
+        parts = np.asarray(rows, dtype=float).reshape(-1, 7)
+        self._boxes = np.column_stack([parts[:, :3], np.cos(parts[:, 3]), np.sin(parts[:, 3]), parts[:, 4:]])
+        self._first_box = np.searchsorted(np.asarray(owners, dtype=np.int64), np.arange(len(vehicles) + 1))
         self.actor_ids = tuple(v.id for v in vehicles)
-        # A bounding sphere per vehicle (x, y, z, radius) culls rays before the boxes do.
-        self._spheres = np.array([(v.x, v.y, 0.5 * v.height, 0.5 * np.sqrt(v.length**2 + (v.width + 0.3)**2 + v.height**2))
-                                  for v in vehicles]).reshape(-1, 4)
+        # A box around each vehicle's parts (mirrors stand 0.22 m out) culls rays before the parts do.
+        self._hulls = np.array([(v.x, v.y, 0.5 * v.height, np.cos(v.yaw), np.sin(v.yaw), 0.5 * v.length,
+                                 0.5 * v.width + 0.25, 0.5 * v.height) for v in vehicles]).reshape(-1, 8)
 
     def cast(self, origins: np.ndarray, directions: np.ndarray, max_range: float) -> Hits:
         """First hits within ``max_range`` of unit-direction rays from world-frame origins."""
         distance, face = self._caster.cast(origins - self.origin, directions)
         label = np.full(len(distance), Label.NONE, dtype=np.uint8)
         actor = np.full(len(distance), -1, dtype=np.int32)
-        near = self._vehicles_near(origins, max_range)
-        _finish_hits(origins, directions, max_range, distance, face, self.scene.labels, self._spheres[near],
-                     self._boxes, self._box_actor, near.astype(np.int32), label, actor)
+        _finish_hits(origins, directions, max_range, distance, face, self.scene.labels, self._hulls, self._boxes,
+                     self._first_box, label, actor)
         return Hits(distance, label, actor, self.actor_ids)
-
-    def _vehicles_near(self, origins: np.ndarray, max_range: float) -> np.ndarray:
-        if not len(self._spheres):
-            return np.zeros(0, dtype=int)
-        low, high = origins[:, :2].min(axis=0), origins[:, :2].max(axis=0)
-        centre, spread = 0.5 * (low + high), 0.5 * float(np.linalg.norm(high - low))
-        reach = max_range + spread + self._spheres[:, 3]
-        return np.flatnonzero(np.linalg.norm(self._spheres[:, :2] - centre, axis=1) < reach)
 
 
 @njit(cache=True)
-def _finish_hits(origins, directions, max_range, distance, face, labels, spheres, boxes, box_actor, near, label, actor):
-    """Static labels of the hit triangles, then each ray against the vehicles near the
-    sensor: a bounding sphere per vehicle culls the rays, the slab method intersects the
-    oriented boxes of its parts; a closer vehicle hit replaces the static one. Hits beyond
-    ``max_range`` become misses."""
+def _finish_hits(origins, directions, max_range, distance, face, labels, hulls, boxes, first_box, label, actor):
+    """Static labels of the hit triangles, then each ray against the vehicles within
+    reach: the box around a vehicle culls the rays (and those whose static hit is nearer),
+    the slab method intersects the oriented boxes of its parts; a nearer vehicle hit
+    replaces the static one. Hits beyond ``max_range`` become misses."""
+    low, high = np.full(2, np.inf), np.full(2, -np.inf)
+    for i in range(len(origins)):
+        for a in range(2):
+            low[a], high[a] = min(low[a], origins[i, a]), max(high[a], origins[i, a])
+    near = np.zeros(len(hulls), dtype=np.int64)
+    count = 0
+    for v in range(len(hulls)):  # vehicles the sweep can reach at all
+        gap = 0.0
+        for a in range(2):
+            gap += max(low[a] - hulls[v, a], hulls[v, a] - high[a], 0.0) ** 2
+        if np.sqrt(gap) < max_range + hulls[v, 5] + hulls[v, 6]:
+            near[count] = v
+            count += 1
     for i in range(len(distance)):
         if face[i] >= 0:
             label[i] = labels[face[i]]
         ox, oy, oz = origins[i, 0], origins[i, 1], origins[i, 2]
         dx, dy, dz = directions[i, 0], directions[i, 1], directions[i, 2]
-        for v in range(len(near)):
-            rx, ry, rz = spheres[v, 0] - ox, spheres[v, 1] - oy, spheres[v, 2] - oz
-            along = rx * dx + ry * dy + rz * dz
-            radius = spheres[v, 3]
-            if along < -radius or rx * rx + ry * ry + rz * rz - along * along >= radius * radius:
+        for n in range(count):
+            v = near[n]
+            if _slab(ox, oy, oz, dx, dy, dz, hulls[v]) >= distance[i]:
                 continue
-            for b in range(len(boxes)):
-                if box_actor[b] != near[v]:
-                    continue
+            for b in range(first_box[v], first_box[v + 1]):
                 t = _slab(ox, oy, oz, dx, dy, dz, boxes[b])
                 if t < distance[i]:
                     distance[i] = t
                     label[i] = VEHICLE
-                    actor[i] = near[v]
+                    actor[i] = v
         if not distance[i] <= max_range:
             distance[i] = np.inf
             label[i] = 0
@@ -120,15 +121,15 @@ def _finish_hits(origins, directions, max_range, distance, face, labels, spheres
 
 @njit(cache=True, inline="always")
 def _slab(ox, oy, oz, dx, dy, dz, box):
-    """Entry distance of a ray into an oriented box (cx, cy, cz, yaw, half extents); inf
-    when it misses or starts inside."""
-    c, s = np.cos(box[3]), np.sin(box[3])
+    """Entry distance of a ray into an oriented box (cx, cy, cz, cos yaw, sin yaw, half
+    extents); inf when it misses or starts inside."""
+    c, s = box[3], box[4]
     px, py, pz = ox - box[0], oy - box[1], oz - box[2]
     o = (c * px + s * py, -s * px + c * py, pz)  # the box frame
     d = (c * dx + s * dy, -s * dx + c * dy, dz)
     near, far = -np.inf, np.inf
     for a in range(3):
-        half = box[4 + a]
+        half = box[5 + a]
         if d[a] == 0.0:
             if abs(o[a]) > half:
                 return np.inf
