@@ -31,3 +31,17 @@ def invert(pose: np.ndarray) -> np.ndarray:
 
 def transform_points(pose: np.ndarray, points: np.ndarray) -> np.ndarray:
     return points @ pose[:3, :3].T + pose[:3, 3]
+
+
+def voxel_keys(points: np.ndarray, size: float) -> np.ndarray:
+    """One int64 per voxel: 21 bits per axis, enough for +-10^6 voxels each way."""
+    cell = np.floor(points / size).astype(np.int64) + (1 << 20)
+    return (cell[:, 0] << 42) | (cell[:, 1] << 21) | cell[:, 2]
+
+
+def voxel_pick(points: np.ndarray, size: float) -> np.ndarray:
+    """Indices of the first point in each occupied voxel."""
+    if len(points) == 0:
+        return np.zeros(0, dtype=np.int64)
+    _, first = np.unique(voxel_keys(points, size), return_index=True)
+    return np.sort(first)

@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Literal, Protocol
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict
+from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.odometry.kiss import KissOdometry, KissSettings
 from ladfn_sumo.odometry.loam import LoamOdometry, LoamSettings
@@ -26,6 +26,7 @@ class OdometryConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     backend: Literal["kiss", "loam"] = "loam"  # the default by calibration (README)
+    threads: int = Field(0, ge=0)  # for the loam backend's pairing; 0: every core (the result is the same)
     kiss: KissSettings = KissSettings()
     loam: LoamSettings = LoamSettings()
 
@@ -33,4 +34,4 @@ class OdometryConfig(BaseModel):
 def make_odometry(config: OdometryConfig, lidar: LidarConfig) -> Odometry:
     if config.backend == "kiss":
         return KissOdometry(config.kiss, lidar.range, lidar.min_range)
-    return LoamOdometry(config.loam, lidar)
+    return LoamOdometry(config.loam, lidar, config.threads)

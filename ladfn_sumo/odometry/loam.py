@@ -1,43 +1,53 @@
 """The ``loam`` backend: the paper's estimator family, after LOAM (Zhang & Singh, RSS
-2014) and A-LOAM's mapping stage: scan-to-map registration of LOAM features with
-point-to-plane (planes) and point-to-line (edges) residuals and a robust kernel.
+2014) and A-LOAM's mapping stage, with LeGO-LOAM's ground segmentation (Shan & Englot,
+IROS 2018): scan-to-map registration of LOAM features, point-to-plane (planes) and
+point-to-line (edges) residuals, Tukey's robust kernel, in compiled code.
 
 Per sweep:
 
 1. A-LOAM features of the raw sweep (``features.py``): less-sharp edges and less-flat
-   planes, one point per voxel.
+   planes, one point per voxel. LeGO-LOAM's column test marks the ground; ground points
+   are planes only, never edges (``ground_edges``), and form a layer of their own.
 2. Guess: the last pose moved by the *mean* motion of the last ``motion_window`` sweeps
    (constant velocity). With the last sweep's motion alone, each sweep's error feeds the
    next guess and the loop oscillates into divergence: measured on this simulator, ICP
    of every flavour tried (point-to-point, point-to-plane, GICP) diverged within ~40
    sweeps that way and stayed stable with the mean of 5.
-3. Coarse: open3d's point-to-plane ICP (Tukey kernel, halving from a wide kernel while
-   the map is young) of the deskewed features against the local map's planes.
-4. Fine: robust Gauss-Newton steps (open3d's point-to-plane estimator on explicit
-   correspondences) on the LOAM residuals: each plane feature to the plane of its
-   nearest plane-map point, each edge feature to the line of its nearest edge-map point
-   (a point-to-line distance is two point-to-plane rows), the features re-deskewed with
-   the motion estimated so far before each step.
-5. The deskewed features, placed with the new pose, join the local maps where these have
-   no point yet. Map normals and line directions (open3d's covariance estimate of each
-   map point's neighbourhood) are refreshed every ``geometry_every`` sweeps.
+3. Registration (``registration.py``): the features deskewed with the guess's motion and
+   aligned as a rigid cloud, then deskewed with that estimate and aligned again
+   (``deskew: rounds``), or the sweep's first and last poses estimated together
+   (``continuous``, CT-ICP). Each alignment alternates pairing — each plane feature
+   with the nearest plane point of its layer's map, each edge feature with the nearest
+   edge point (its line: two point-to-plane rows) — and Gauss-Newton steps on those
+   pairs. Ground rows move only z, roll and pitch (``ground_vertical``).
+4. The deskewed features, placed with the new pose, join their maps where these have no
+   point yet (``voxel_map.py``). A map point's plane normal or line direction is fitted
+   when a feature is first paired with it and refitted once it is ``geometry_every``
+   sweeps old: no sweep refits the whole map.
+
+Why the ground is handled apart (measured, README "Odometry"): A-LOAM picks edges among
+ground points too, and the ground's rings move with the sensor. Paired with the rings
+already mapped, they pin x, y and yaw to the last pose — the "standstill" pull that made
+the previous backend lose motion while starting from rest (0.2-0.9 m at the end of the
+2 s start) and that dominates in feature-poor stretches.
 """
 
 from __future__ import annotations
 
-import numpy as np
-import open3d as o3d
 from typing import Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
-from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
-from ladfn_sumo.geometry import invert, transform_points
+from ladfn_sumo.geometry import invert, voxel_pick
 from ladfn_sumo.odometry import features
+from ladfn_sumo.odometry.registration import ALL, VERTICAL, deskew_to_world, line_rows, plane_rows, solve_pairs
+from ladfn_sumo.odometry.voxel_map import VoxelMap, use_threads
 from ladfn_sumo.sensor.lidar import LidarConfig
 
-_reg = o3d.pipelines.registration
+LAYERS = ("edges", "surfaces", "ground")  # edge features; plane features off and on the ground
+FEATURE_RANGE = 20.0  # [m] a typical feature's distance, for how far a rotation moves it
 
 
 class LoamSettings(BaseModel):
@@ -45,35 +55,48 @@ class LoamSettings(BaseModel):
 
     edge_voxel: float = Field(0.3, gt=0.0)  # [m] one edge feature per voxel
     plane_voxel: float = Field(0.5, gt=0.0)  # [m] one plane feature per voxel
+    ground_voxel: float = Field(0.5, gt=0.0)  # [m] one ground feature per voxel
     map_voxel: float = Field(0.25, gt=0.0)  # [m] one map point per voxel
     map_radius: float = Field(50.0, gt=0.0)  # [m] local map kept around the sensor
-    geometry_radius: float = Field(1.0, gt=0.0)  # [m] neighbourhood of a map point's plane/line
+    geometry_radius: float = Field(1.0, gt=0.0)  # [m] neighbourhood of a map point's plane/line (<= 4 map voxels)
     geometry_neighbours: int = Field(20, ge=5)
-    geometry_every: int = Field(5, ge=1)  # sweeps between refreshes of map normals/lines and crops
+    geometry_every: int = Field(5, ge=1)  # [sweeps] age at which a map point's plane/line is refitted
     line_dominance: float = Field(3.0, gt=1.0)  # largest / middle eigenvalue for a line
+    plane_spread: float = Field(0.05, gt=0.0, lt=1.0)  # middle / largest eigenvalue for a plane (not a ring's line)
+    ground_spread: float = Field(0.2, gt=0.0, lt=1.0)  # the same on the ground; narrower: a level line's normal
     max_correspondence: float = Field(1.0, gt=0.0)  # [m]
-    loss: Literal["huber", "tukey"] = "huber"  # A-LOAM's mapping uses Huber (0.1)
-    tukey_k: float = Field(0.2, gt=0.0)  # [m] kernel width (Huber: where it turns linear) ...
-    tukey_k_start: float = Field(2.0, gt=0.0)  # [m] ... after halving from this, first sweeps
-    icp_iterations: int = Field(30, ge=0)  # coarse point-to-plane ICP (0: none)
-    refine_steps: int = Field(3, ge=0)  # fine point-to-line/plane Gauss-Newton steps
+    loss: Literal["huber", "tukey"] = "tukey"  # Huber (A-LOAM) keeps every wrong pair pulling: drifted 1.5-8 % here
+    kernel: float = Field(0.2, gt=0.0)  # [m] Tukey's width (Huber: where it turns linear) ...
+    kernel_start: float = Field(2.0, gt=0.0)  # [m] ... after halving from this, first sweeps and retries
+    retry_inliers: float = Field(0.9, ge=0.0, le=1.0)  # fewer rows within the kernel: align again, from wide
+    pairings: int = Field(6, ge=1)  # pairing rounds per deskew round, each followed by ...
+    steps: int = Field(4, ge=1)  # ... Gauss-Newton steps on those pairs
+    converged: float = Field(1e-4, gt=0.0)  # [m, rad] a step this small ends the steps on one set of pairs
+    repair: float = Field(0.01, gt=0.0)  # [m] a pose change (or a new deskew) that moves the features less keeps the pairs
     motion_window: int = Field(5, ge=1)  # sweeps averaged into the constant-velocity guess
-    deskew: bool = True
+    ground_edges: bool = False  # A-LOAM: ground points may be edges (no LeGO-LOAM segmentation)
+    ground_vertical: bool = True  # LeGO-LOAM: ground rows move only z, roll and pitch
+    # "rounds": deskewed with the guess, aligned as a rigid cloud, deskewed again with that
+    # estimate and aligned again; "continuous": the sweep's first and last poses estimated
+    # together (CT-ICP), the first held near the last sweep's end ``begin_stiffness`` firmly.
+    deskew: Literal["rounds", "continuous", "off"] = "rounds"  # "off": the points come deskewed
+    deskew_rounds: int = Field(3, ge=1)  # at most (fewer when deskewing again moves no feature by ``repair``)
+    begin_stiffness: float = Field(0.01, ge=0.0)  # [1/m^2 per row]
 
 
 class LoamOdometry:
-    def __init__(self, settings: LoamSettings, lidar: LidarConfig) -> None:
-        # open3d's ICP sums residuals in parallel, and a parallel sum's order changes the
-        # last bits, which a closed loop amplifies: one open3d thread keeps a seed's run
-        # identical (ray casting passes its own thread count and stays parallel).
-        o3d.utility.set_max_threads(1)
-        self.settings = settings
+    def __init__(self, settings: LoamSettings, lidar: LidarConfig, threads: int = 0) -> None:
+        use_threads(threads)
+        s = self.settings = settings
         self.lidar = lidar
         self.pose = np.eye(4)
         self.motions: list[np.ndarray] = []  # twists of the last sweeps
-        self.edge_map = FeatureMap(settings, lines=True)
-        self.plane_map = FeatureMap(settings, lines=False)
+        shape = {"edges": s.line_dominance, "surfaces": s.plane_spread, "ground": s.ground_spread}
+        self.maps = {name: VoxelMap(s.map_voxel, s.geometry_radius, s.geometry_neighbours, name == "edges",
+                                    shape[name], s.geometry_every, ground=name == "ground") for name in LAYERS}
         self.sweeps = 0
+        below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
+        self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
 
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None,
                  found: features.Features | None = None) -> np.ndarray:
@@ -82,137 +105,88 @@ class LoamOdometry:
         ``rings`` (the beam of each point) lets the features follow each scan line; without
         it they are recovered from the elevation angles. ``found``: this sweep's features
         if the caller already extracted them."""
-        if found is None:
-            found = features.extract(points, beam_index(points, self.lidar) if rings is None else rings)
-        edges = Cloud.pick(points, times, found.less_sharp, self.settings.edge_voxel)
-        planes = Cloud.pick(points, times, found.less_flat, self.settings.plane_voxel)
-        previous = self.pose
-        if self.sweeps > 0 and self.plane_map.ready:
-            self.pose = self._align(edges, planes, previous)
-            self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-self.settings.motion_window:]
-        motion = invert(previous) @ self.pose
-        refresh = self.sweeps % self.settings.geometry_every == 0
-        for layer, cloud in ((self.edge_map, edges), (self.plane_map, planes)):
-            layer.add(transform_points(self.pose, cloud.at_end(motion, self.settings.deskew)))
-            if refresh or not layer.ready:
-                layer.crop(self.pose[:3, 3], self.settings.map_radius)
-                layer.refresh()
+        s = self.settings
+        rings = beam_index(points, self.lidar) if rings is None else rings
+        found = features.extract(points, rings) if found is None else found
+        ground = features.ground_mask(points, rings, self.lidar.columns, self.ground_rings)
+        edges = found.less_sharp if s.ground_edges else found.less_sharp[~ground[found.less_sharp]]
+        clouds = {
+            "edges": Cloud.pick(points, times, edges, s.edge_voxel),
+            "surfaces": Cloud.pick(points, times, found.less_flat[~ground[found.less_flat]], s.plane_voxel),
+            "ground": Cloud.pick(points, times, found.less_flat[ground[found.less_flat]], s.ground_voxel),
+        }
+        previous, begin = self.pose, self.pose
+        if self.sweeps > 0 and sum(len(layer) for layer in self.maps.values()) >= 10:
+            begin, self.pose = self._align(clouds, previous)
+            self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
+        motion = twist(invert(begin) @ self.pose) if s.deskew != "off" else np.zeros(6)
+        for name, layer in self.maps.items():
+            layer.add(clouds[name].placed(motion, self.pose))
+            layer.crop(self.pose[:3, 3], s.map_radius)
         self.sweeps += 1
         return self.pose.copy()
 
-    def _align(self, edges: "Cloud", planes: "Cloud", previous: np.ndarray) -> np.ndarray:
+    def _align(self, clouds: dict[str, "Cloud"], previous: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The registration of step 3: the sweep's first and last poses, from the last
+        sweep's end and the constant-velocity guess. While the map is young, and again
+        when fewer than ``retry_inliers`` of the rows end within the kernel (a manoeuvre
+        the guess did not foresee), the kernel starts wide and halves down to ``kernel``."""
         s = self.settings
-        pose = previous @ (untwist(np.mean(self.motions, axis=0)) if self.motions else np.eye(4))
-        source = np.vstack([edges.at_end(invert(previous) @ pose, s.deskew), planes.at_end(invert(previous) @ pose, s.deskew)])
-        cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(source))
-        kernels = [s.tukey_k_start / 2**i for i in range(8) if s.tukey_k_start / 2**i > s.tukey_k] if self.sweeps < 3 else []
-        for kernel in (kernels + [s.tukey_k]) if s.icp_iterations else []:
-            result = _reg.registration_icp(
-                cloud, self.plane_map.cloud, max(s.max_correspondence, kernel), pose,
-                _reg.TransformationEstimationPointToPlane(_loss(s.loss, kernel)),
-                _reg.ICPConvergenceCriteria(max_iteration=s.icp_iterations))
-            pose = result.transformation
-        for _ in range(s.refine_steps):
-            motion = invert(previous) @ pose
-            rows = [self.edge_map.rows(transform_points(pose, edges.at_end(motion, s.deskew)), s.max_correspondence),
-                    self.plane_map.rows(transform_points(pose, planes.at_end(motion, s.deskew)), s.max_correspondence)]
-            src, foot, normal = (np.vstack(column) for column in zip(*rows))
-            if len(src) < 10:
-                break
-            step = _robust_step(src, foot, normal, pose[:3, 3], _loss(s.loss, s.tukey_k))
-            if not np.isfinite(step).all():
-                break
-            pose = step @ pose
-        return pose
+        guess = previous @ (untwist(np.mean(self.motions, axis=0)) if self.motions else np.eye(4))
+        wide = [s.kernel_start / 2**i for i in range(8) if s.kernel_start / 2**i > s.kernel] + [s.kernel]
+        begin, end, inliers = self._align_from(clouds, previous, guess, wide if self.sweeps < 3 else [s.kernel])
+        if inliers < s.retry_inliers and self.sweeps >= 3:
+            begin, end, _ = self._align_from(clouds, previous, guess, wide)
+        return begin, end
 
-
-def _loss(name: str, k: float):
-    return _reg.HuberLoss(k=k) if name == "huber" else _reg.TukeyLoss(k=k)
-
-
-def _robust_step(src: np.ndarray, foot: np.ndarray, normal: np.ndarray, about: np.ndarray, loss) -> np.ndarray:
-    """One robust Gauss-Newton step on sum rho(n . (T p - q)) by open3d, about ``about``
-    so that rotation and translation stay decoupled however far the ego has driven."""
-    source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(src - about))
-    target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(foot - about))
-    target.normals = o3d.utility.Vector3dVector(normal)
-    index = np.arange(len(src), dtype=np.int32)
-    pairs = o3d.utility.Vector2iVector(np.column_stack([index, index]))
-    estimator = _reg.TransformationEstimationPointToPlane(loss)
-    local = estimator.compute_transformation(source, target, pairs)
-    shift = np.eye(4)
-    shift[:3, 3] = about
-    return shift @ local @ invert(shift)
-
-
-class FeatureMap:
-    """A local map of feature points, at most one per voxel (what is mapped stays put),
-    each with the plane normal or the line direction of its neighbourhood."""
-
-    def __init__(self, settings: LoamSettings, lines: bool) -> None:
-        self.settings = settings
-        self.lines = lines
-        self.points = np.zeros((0, 3))
-        self._keys = np.zeros(0, dtype=np.int64)  # sorted voxel keys of the map points
-        self.cloud = o3d.geometry.PointCloud()  # with geometry, as of the last refresh
-        self.axis = np.zeros((0, 3))  # normal or line direction of each cloud point
-        self.valid = np.zeros(0, dtype=bool)
-        self._tree: cKDTree | None = None
-
-    @property
-    def ready(self) -> bool:
-        return len(self.cloud.points) >= 10
-
-    def add(self, points: np.ndarray) -> None:
-        if not len(points):
-            return
-        keys = voxel_keys(points, self.settings.map_voxel)
-        keys, first = np.unique(keys, return_index=True)
-        fresh = ~np.isin(keys, self._keys, assume_unique=True)
-        self._keys = np.union1d(self._keys, keys[fresh])
-        self.points = np.vstack([self.points, points[first[fresh]]])
-
-    def crop(self, centre: np.ndarray, radius: float) -> None:
-        keep = np.linalg.norm(self.points - centre, axis=1) < radius
-        if not keep.all():
-            self.points = self.points[keep]
-            self._keys = np.unique(voxel_keys(self.points, self.settings.map_voxel))
-
-    def refresh(self) -> None:
-        """Fit each map point's plane (normal) or line (direction) from its neighbours."""
+    def _align_from(self, clouds, previous, guess, kernels):
+        """Align from ``guess`` with each kernel in turn; the fraction of rows within the
+        last kernel at the last pairing comes with the poses."""
         s = self.settings
-        cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(self.points))
-        if len(self.points) < 5:
-            return
-        cloud.estimate_covariances(o3d.geometry.KDTreeSearchParamHybrid(s.geometry_radius, s.geometry_neighbours))
-        values, vectors = np.linalg.eigh(np.asarray(cloud.covariances))
-        if self.lines:
-            self.axis = vectors[:, :, 2]
-            self.valid = values[:, 2] > s.line_dominance * values[:, 1]
-        else:
-            self.axis = vectors[:, :, 0]
-            self.valid = values[:, 1] > 0.05 * values[:, 2]  # a plane, not a line of ring points
-        cloud.normals = o3d.utility.Vector3dVector(self.axis)
-        self.cloud = cloud.select_by_index(np.flatnonzero(self.valid)) if not self.lines else cloud
-        self._cloud_points = np.asarray(cloud.points)
-        self._tree = cKDTree(self._cloud_points)
+        begin, end, inliers = previous, guess, 1.0
+        group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
+        continuous = s.deskew == "continuous"
+        # Rotations act over ~10 m lever arms; a negative stiffness: the first pose is held.
+        stiffness = np.array([100.0 * s.begin_stiffness, s.begin_stiffness]) if continuous else np.full(2, -1.0)
+        deskewed, ids = None, None
+        for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
+            motion = twist(invert(begin) @ end) if s.deskew != "off" else np.zeros(6)  # this round's deskew
+            if deskewed is not None and _moves(motion - deskewed) < s.repair:
+                break  # deskewing again would move no feature by more than ``repair``
+            deskewed = motion
+            for kernel in kernels if round_ == 0 else kernels[-1:]:
+                for attempt in range(s.pairings):
+                    if continuous:
+                        motion = twist(invert(begin) @ end)
+                    # A new deskew moves the features by millimetres: the last pairs hold.
+                    src, foot, normal, tau, groups, ids = self._pairs(clouds, motion, end, max(s.max_correspondence, kernel),
+                                                                      group, ids if attempt == 0 else None)
+                    inliers = float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel)) if len(src) else 0.0
+                    new_begin, new_end = solve_pairs(src, foot, normal, tau, groups, begin, end, previous,
+                                                     s.loss == "tukey", kernel, s.steps, s.converged, stiffness)
+                    change = invert(end) @ new_end
+                    begin, end = new_begin, new_end
+                    if _moves(twist(change)) < s.repair:
+                        break  # the pose barely moved: the pairs would not change
+        return begin, end, inliers
 
-    def rows(self, query: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Point-to-plane rows (point, foot, unit normal) pairing ``query`` with the map."""
-        if self._tree is None or not len(query):
-            return (np.zeros((0, 3)),) * 3
-        distance, index = self._tree.query(query, distance_upper_bound=reach)
-        hit = np.flatnonzero(np.isfinite(distance))
-        hit = hit[self.valid[index[hit]]]
-        p, q, a = query[hit], self._cloud_points[index[hit]], self.axis[index[hit]]
-        if not self.lines:
-            return p, q, a
-        # Distance to the line (q, a) = residuals along two normals perpendicular to it.
-        n1 = np.cross(a, p - q)
-        length = np.linalg.norm(n1, axis=1)
-        ok = length > 1e-9
-        p, q, a, n1 = p[ok], q[ok], a[ok], n1[ok] / length[ok, None]
-        return np.vstack([p, p]), np.vstack([q, q]), np.vstack([n1, np.cross(a, n1)])
+    def _pairs(self, clouds, motion, pose, reach, group, ids=None):
+        """Rows (point, foot, normal, firing time, group) of every feature paired with its
+        layer's map, and the pairs (map point ids per layer); ``ids``: pairs to keep."""
+        rows, paired = [], {}
+        for name, layer in self.maps.items():
+            world = clouds[name].placed(motion, pose)
+            paired[name] = layer.pair(world, reach, self.sweeps) if ids is None else ids[name]
+            make = line_rows if layer.lines else plane_rows
+            src, foot, normal, tau = make(world, clouds[name].times, paired[name], layer.flat_points(), layer.flat_axis())
+            rows.append((src, foot, normal, tau, np.full(len(src), group[name], dtype=np.int64)))
+        return *(np.concatenate(column) for column in zip(*rows)), paired
+
+
+def _moves(change: np.ndarray) -> float:
+    """[m] about how far a twist moves the features: its translation plus its rotation
+    over ``FEATURE_RANGE``."""
+    return float(np.linalg.norm(change[:3]) + FEATURE_RANGE * np.linalg.norm(change[3:]))
 
 
 class Cloud:
@@ -230,8 +204,10 @@ class Cloud:
     def __len__(self) -> int:
         return len(self.points)
 
-    def at_end(self, motion: np.ndarray, enabled: bool = True) -> np.ndarray:
-        return deskew(self.points, self.times, motion) if enabled else self.points
+    def placed(self, motion: np.ndarray, pose: np.ndarray) -> np.ndarray:
+        """The points moved to the sweep's end (``motion``: the sweep's twist) and placed
+        with ``pose``."""
+        return deskew_to_world(self.points, self.times, motion[3:], motion[:3], pose)
 
 
 def twist(pose: np.ndarray) -> np.ndarray:
@@ -244,30 +220,6 @@ def untwist(vector: np.ndarray) -> np.ndarray:
     pose[:3, :3] = Rotation.from_rotvec(vector[3:]).as_matrix()
     pose[:3, 3] = vector[:3]
     return pose
-
-
-def deskew(points: np.ndarray, times: np.ndarray, motion: np.ndarray) -> np.ndarray:
-    """Points moved to the sweep's last instant, for a sensor that moved by ``motion``
-    over the sweep (translation linear, rotation slerped, as the LIDAR model fires):
-    p_end = R^T (R(t w) p + (t - 1) t_m)."""
-    rotvec = Rotation.from_matrix(motion[:3, :3]).as_rotvec()
-    rot = Rotation.from_rotvec(times[:, None] * rotvec).as_matrix()
-    moved = np.einsum("nij,nj->ni", rot, points) + (times - 1.0)[:, None] * motion[:3, 3]
-    return moved @ motion[:3, :3]
-
-
-def voxel_keys(points: np.ndarray, size: float) -> np.ndarray:
-    """One int64 per voxel: 21 bits per axis, enough for +-10^6 voxels each way."""
-    cell = np.floor(points / size).astype(np.int64) + (1 << 20)
-    return (cell[:, 0] << 42) | (cell[:, 1] << 21) | cell[:, 2]
-
-
-def voxel_pick(points: np.ndarray, size: float) -> np.ndarray:
-    """Indices of the first point in each occupied voxel."""
-    if len(points) == 0:
-        return np.zeros(0, dtype=np.int64)
-    _, first = np.unique(voxel_keys(points, size), return_index=True)
-    return np.sort(first)
 
 
 def beam_index(points: np.ndarray, lidar: LidarConfig) -> np.ndarray:

@@ -1,0 +1,238 @@
+"""LOAM's scan-to-map registration in compiled code: deskew, residual rows (plane features
+to planes, edge features to lines) and robust Gauss-Newton on fixed pairs.
+
+A point-to-plane residual is r = n . (p - q); a point-to-line distance is two such rows,
+along two normals of the line through the point. A step is a left perturbation about a
+centre c (the sensor's position), T <- [exp(w), v] about c, so rotation and translation
+stay decoupled however far the ego has driven: d r / d(w, v) = ((p - c) x n, n).
+Sums run sequentially in a fixed order, so a seed's run is the same bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+# Which of (rx, ry, rz, tx, ty, tz) a row may move: LeGO-LOAM's split of the ground.
+ALL, VERTICAL = 0, 1  # all six; roll, pitch and z
+_MASKS = np.array([[1, 1, 1, 1, 1, 1], [1, 1, 0, 0, 0, 1]], dtype=np.float64)
+
+
+@njit(cache=True)
+def rotation(w):
+    """Rodrigues: the rotation matrix of rotation vector ``w``."""
+    angle = np.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
+    if angle < 1e-12:
+        return np.eye(3)
+    k = w / angle
+    kx = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * kx + (1.0 - np.cos(angle)) * (kx @ kx)
+
+
+@njit(cache=True)
+def deskew_to_world(points, times, rotvec, trans, pose):
+    """Each point moved to the sweep's last instant for a sensor that moved by (rotvec,
+    trans) over the sweep (translation linear, rotation slerped, as the LIDAR fires), then
+    placed with ``pose``: p_end = R_m^T (R(t w) p + (t - 1) t_m), out = pose p_end."""
+    m = np.ascontiguousarray(pose[:3, :3]) @ np.ascontiguousarray(rotation(rotvec).T)  # pose R_m^T at once
+    angle = np.sqrt(rotvec[0] ** 2 + rotvec[1] ** 2 + rotvec[2] ** 2)
+    kx, ky, kz = 0.0, 0.0, 1.0
+    if angle > 1e-12:
+        kx, ky, kz = rotvec[0] / angle, rotvec[1] / angle, rotvec[2] / angle
+    out = np.empty_like(points)
+    for i in range(len(points)):
+        t = times[i]
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        # Rodrigues: R(t w) p = p cos + (k x p) sin + k (k . p)(1 - cos)
+        c, s = np.cos(t * angle), np.sin(t * angle)
+        kp = kx * px + ky * py + kz * pz
+        qx = px * c + (ky * pz - kz * py) * s + kx * kp * (1.0 - c) + (t - 1.0) * trans[0]
+        qy = py * c + (kz * px - kx * pz) * s + ky * kp * (1.0 - c) + (t - 1.0) * trans[1]
+        qz = pz * c + (kx * py - ky * px) * s + kz * kp * (1.0 - c) + (t - 1.0) * trans[2]
+        out[i, 0] = m[0, 0] * qx + m[0, 1] * qy + m[0, 2] * qz + pose[0, 3]
+        out[i, 1] = m[1, 0] * qx + m[1, 1] * qy + m[1, 2] * qz + pose[1, 3]
+        out[i, 2] = m[2, 0] * qx + m[2, 1] * qy + m[2, 2] * qz + pose[2, 3]
+    return out
+
+
+@njit(cache=True)
+def plane_rows(world, times, ids, map_points, map_axis):
+    """(point, foot, normal, firing time) of each paired plane feature (``ids`` >= 0)."""
+    n = 0
+    for k in range(len(ids)):
+        n += ids[k] >= 0
+    src, foot, normal, tau = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3)), np.empty(n)
+    j = 0
+    for k in range(len(ids)):
+        if ids[k] >= 0:
+            src[j], foot[j], normal[j], tau[j] = world[k], map_points[ids[k]], map_axis[ids[k]], times[k]
+            j += 1
+    return src, foot, normal, tau
+
+
+@njit(cache=True)
+def line_rows(world, times, ids, map_points, map_axis):
+    """Two rows (point, foot, normal, firing time) per paired edge feature: its distance
+    to the line through the map point along the map point's direction."""
+    m = 2 * len(ids)
+    src, foot, normal, tau = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3)), np.empty(m)
+    j = 0
+    for k in range(len(ids)):
+        if ids[k] < 0:
+            continue
+        p, q, a = world[k], map_points[ids[k]], map_axis[ids[k]]
+        n1 = np.cross(a, p - q)
+        length = np.sqrt(n1 @ n1)
+        if length < 1e-9:
+            continue
+        n1 /= length
+        src[j], foot[j], normal[j], tau[j] = p, q, n1, times[k]
+        src[j + 1], foot[j + 1], normal[j + 1], tau[j + 1] = p, q, np.cross(a, n1), times[k]
+        j += 2
+    return src[:j], foot[:j], normal[:j], tau[:j]
+
+
+@njit(cache=True)
+def _weight(r, k, tukey):
+    """IRLS weight of residual r: Tukey's biweight (0 beyond k) or Huber (linear beyond k)."""
+    if tukey:
+        if abs(r) >= k:
+            return 0.0
+        u = 1.0 - (r / k) ** 2
+        return u * u
+    return 1.0 if abs(r) <= k else k / abs(r)
+
+
+@njit(cache=True)
+def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness):
+    """One robust Gauss-Newton step, zeros when singular: 12 unknowns, the rotation and
+    translation (about ``centre``) of the sweep's first and of its last pose. A feature
+    fired at fraction tau of the sweep sits on the interpolation between them, so it moves
+    by (1 - tau) of a change of the first and tau of the last (CT-ICP, Dellenbach et al.,
+    ICRA 2022). A prior, ``stiffness`` (rotation, translation) per row, holds the first
+    pose near the last sweep's end, from which it is ``begin_error`` away. With a negative
+    ``stiffness`` the first pose is held and the deskewed sweep moves with the last pose
+    as a rigid cloud (``tau`` unused). A degree of freedom that no row may move stays put."""
+    free = stiffness[0] >= 0.0
+    hbb, hbe, hee = np.zeros((6, 6)), np.zeros((6, 6)), np.zeros((6, 6))
+    gb, ge = np.zeros(6), np.zeros(6)
+    jac = np.empty(6)
+    rows = 0
+    for i in range(len(src)):
+        n = normal[i]
+        r = n[0] * (src[i, 0] - foot[i, 0]) + n[1] * (src[i, 1] - foot[i, 1]) + n[2] * (src[i, 2] - foot[i, 2])
+        w = _weight(r, k, tukey)
+        if w == 0.0:
+            continue
+        rows += 1
+        a0, a1, a2 = src[i, 0] - centre[0], src[i, 1] - centre[1], src[i, 2] - centre[2]
+        jac[0], jac[1], jac[2] = a1 * n[2] - a2 * n[1], a2 * n[0] - a0 * n[2], a0 * n[1] - a1 * n[0]  # a x n
+        jac[3], jac[4], jac[5] = n[0], n[1], n[2]
+        for a in range(6):
+            jac[a] *= _MASKS[group[i], a]
+        if not free:
+            for a in range(6):
+                ge[a] += w * r * jac[a]
+                for c in range(a, 6):
+                    hee[a, c] += w * jac[a] * jac[c]
+            continue
+        t = tau[i]
+        wb, we = w * (1.0 - t), w * t
+        for a in range(6):
+            ge[a] += we * r * jac[a]
+            gb[a] += wb * r * jac[a]
+            for c in range(a, 6):
+                product = jac[a] * jac[c]
+                hee[a, c] += we * t * product
+                hbe[a, c] += wb * t * product
+                hbb[a, c] += wb * (1.0 - t) * product
+    if rows < 10:
+        return np.zeros(12)
+    for a in range(6):
+        for c in range(a):
+            hee[a, c], hbb[a, c] = hee[c, a], hbb[c, a]
+        for c in range(a):
+            hbe[a, c] = hbe[c, a]
+    if not free:
+        for a in range(6):
+            if hee[a, a] == 0.0:
+                hee[a, a] = 1.0
+        step = np.zeros(12)
+        if np.linalg.matrix_rank(hee) == 6:
+            step[6:] = -np.linalg.solve(hee, ge)
+        return step
+    h, g = np.zeros((12, 12)), np.zeros(12)
+    h[:6, :6], h[:6, 6:], h[6:, :6], h[6:, 6:] = hbb, hbe, hbe.T, hee
+    g[:6], g[6:] = gb, ge
+    for a in range(6):
+        prior = (stiffness[0] if a < 3 else stiffness[1]) * rows
+        h[a, a] += prior
+        g[a] += prior * begin_error[a]
+    for a in range(12):
+        if h[a, a] == 0.0:
+            h[a, a] = 1.0
+    if np.linalg.matrix_rank(h) < 12:
+        return np.zeros(12)
+    return -np.linalg.solve(h, g)
+
+
+@njit(cache=True, inline="always")
+def _move(p, centre, wx, wy, wz, vx, vy, vz):
+    """p <- c + R(w) (p - c) + v in place, Rodrigues without allocating."""
+    angle = np.sqrt(wx * wx + wy * wy + wz * wz)
+    ax, ay, az = p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]
+    if angle > 1e-15:
+        kx, ky, kz = wx / angle, wy / angle, wz / angle
+        c, s = np.cos(angle), np.sin(angle)
+        kp = (kx * ax + ky * ay + kz * az) * (1.0 - c)
+        ax, ay, az = (ax * c + (ky * az - kz * ay) * s + kx * kp, ay * c + (kz * ax - kx * az) * s + ky * kp,
+                      az * c + (kx * ay - ky * ax) * s + kz * kp)
+    p[0], p[1], p[2] = centre[0] + ax + vx, centre[1] + ay + vy, centre[2] + az + vz
+
+
+@njit(cache=True)
+def _about(rot, shift, centre, pose):
+    """``pose`` turned by ``rot`` about ``centre`` and shifted by ``shift``."""
+    out = pose.copy()
+    out[:3, :3] = rot @ np.ascontiguousarray(pose[:3, :3])
+    out[:3, 3] = centre + rot @ (pose[:3, 3] - centre) + shift
+    return out
+
+
+@njit(cache=True)
+def solve_pairs(src, foot, normal, tau, group, begin, end, previous, tukey, k, steps, converged, stiffness):
+    """Gauss-Newton on fixed pairs for the sweep's first and last poses, ``begin`` and
+    ``end`` (4x4), from which the features in ``src`` were placed: up to ``steps`` robust
+    steps, until one is below ``converged`` [m, rad]; each moves every feature as the
+    interpolation between the two poses does. ``previous``: the last sweep's end, which
+    the first pose is held near. Returns the new first and last poses."""
+    points = src.copy()
+    centre = end[:3, 3].copy()
+    for _ in range(steps):
+        d = _step(points, foot, normal, tau, group, centre, tukey, k, _twist_between(previous, begin, centre), stiffness)
+        for i in range(len(points)):  # p <- c + R(w_i) (p - c) + v_i, (w_i, v_i) interpolated
+            t = tau[i] if stiffness[0] >= 0.0 else 1.0
+            u = 1.0 - t
+            _move(points[i], centre, u * d[0] + t * d[6], u * d[1] + t * d[7], u * d[2] + t * d[8],
+                  u * d[3] + t * d[9], u * d[4] + t * d[10], u * d[5] + t * d[11])
+        begin = _about(rotation(d[0:3]), d[3:6], centre, begin)
+        end = _about(rotation(d[6:9]), d[9:12], centre, end)
+        if np.abs(d).max() < converged:
+            break
+    return begin, end
+
+
+@njit(cache=True)
+def _twist_between(reference, pose, centre):
+    """(rotation vector, translation) taking ``reference`` to ``pose`` as a left
+    perturbation about ``centre``: pose = [exp(w), v] about centre applied to reference."""
+    rot = np.ascontiguousarray(pose[:3, :3]) @ np.ascontiguousarray(reference[:3, :3].T)
+    angle = np.arccos(min(1.0, max(-1.0, 0.5 * (rot[0, 0] + rot[1, 1] + rot[2, 2] - 1.0))))
+    w = np.zeros(3)
+    if angle > 1e-12:
+        scale = angle / (2.0 * np.sin(angle))
+        w[0], w[1], w[2] = scale * (rot[2, 1] - rot[1, 2]), scale * (rot[0, 2] - rot[2, 0]), scale * (rot[1, 0] - rot[0, 1])
+    v = pose[:3, 3] - centre - rot @ (reference[:3, 3] - centre)
+    out = np.empty(6)
+    out[:3], out[3:] = w, v
+    return out

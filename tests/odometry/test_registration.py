@@ -1,0 +1,141 @@
+"""The compiled LOAM registration against independent checks: a known rigid motion of a
+synthetic scene, brute-force nearest neighbours, numpy's eigen-decomposition, scipy's
+rotations."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+from shapely.geometry import Polygon
+
+from ladfn_sumo.geometry import planar_pose
+from ladfn_sumo.odometry.loam import LoamOdometry, LoamSettings
+from ladfn_sumo.odometry.registration import deskew_to_world
+from ladfn_sumo.odometry.voxel_map import PER_CELL, VALID, VoxelMap, eigh3
+from ladfn_sumo.sensor.lidar import Lidar, LidarConfig
+from ladfn_sumo.world.labels import Label
+from ladfn_sumo.world.static import Layout, SceneBuilder
+from ladfn_sumo.world.world import World
+
+
+def _yard() -> World:
+    """A 60 x 40 m yard: ground, four walls 8 m high and boxes standing on the ground, so
+    that planes and edges constrain all six degrees of freedom."""
+    builder = SceneBuilder()
+    builder.add(trimesh.creation.box(extents=(60.0, 40.0, 0.2), transform=_at(0, 0, -0.1)), Label.GROUND)
+    for x, y, ex, ey in ((0, 20, 60, 0.4), (0, -20, 60, 0.4), (30, 0, 0.4, 40), (-30, 0, 0.4, 40)):
+        builder.add(trimesh.creation.box(extents=(ex, ey, 8.0), transform=_at(x, y, 4.0)), Label.BUILDING)
+    rng = np.random.default_rng(7)
+    for x, y in rng.uniform((-25, -15), (25, 15), (12, 2)):
+        size = rng.uniform(1.0, 3.0, 3)
+        builder.add(trimesh.creation.box(extents=size, transform=_at(x, y, size[2] / 2) @ _turn(rng.uniform(0, 3))),
+                    Label.BUILDING)
+    return World(builder.scene(Layout(Polygon(), Polygon())))
+
+
+def _at(x: float, y: float, z: float) -> np.ndarray:
+    return trimesh.transformations.translation_matrix((x, y, z))
+
+
+def _turn(yaw: float) -> np.ndarray:
+    return trimesh.transformations.rotation_matrix(yaw, (0, 0, 1))
+
+
+def _register_jump(motion: np.ndarray) -> np.ndarray:
+    """A sweep at rest in the yard, then one from ``motion`` away (both without rolling
+    shutter, the estimator told not to deskew): the second estimated pose."""
+    lidar = Lidar(LidarConfig(noise_std=0.0, random_phase=False, rolling_shutter=False), _yard(),
+                  np.random.default_rng(0))
+    odometry = LoamOdometry(LoamSettings(deskew="off"), lidar.config)
+    start = planar_pose(-5.0, 2.0, 0.3, z=1.8)
+    for pose in (start, start @ motion):
+        scan = lidar.scan(pose, pose)
+        estimate = odometry.register(scan.points, scan.time, scan.ring)
+    return estimate
+
+
+def test_a_known_rigid_motion_is_recovered_to_millimetres_and_milliradians():
+    motion = np.eye(4)
+    motion[:3, :3] = Rotation.from_euler("xyz", [0.001, -0.001, 0.03]).as_matrix()  # a car's motion in 0.1 s
+    motion[:3, 3] = (0.45, -0.12, 0.01)
+    estimate = _register_jump(motion)
+    assert np.linalg.norm(estimate[:3, 3] - motion[:3, 3]) < 0.005
+    assert np.linalg.norm(Rotation.from_matrix(motion[:3, :3].T @ estimate[:3, :3]).as_rotvec()) < 0.001
+
+
+def test_registration_is_deterministic():
+    motion = planar_pose(0.3, 0.05, 0.02)
+    np.testing.assert_array_equal(_register_jump(motion), _register_jump(motion))
+
+
+def test_pairs_are_the_nearest_map_points_within_reach():
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-5, 5, (4000, 3))
+    layer = VoxelMap(0.25, 1.0, 20, lines=True, dominance=1.0, max_age=1000)  # every neighbourhood a "line"
+    layer.add(points)
+    mapped = layer.flat_points()[_ids(layer)]
+    query = rng.uniform(-5, 5, (500, 3))
+    ids = layer.pair(query, 1.0, sweep=0)
+    distance, nearest = cKDTree(mapped).query(query, distance_upper_bound=1.0)
+    paired = ids >= 0  # the edge map pairs with the nearest point if its neighbourhood is a line
+    assert paired.mean() > 0.95
+    found = np.linalg.norm(layer.flat_points()[ids[paired]] - query[paired], axis=1)
+    np.testing.assert_allclose(found, distance[paired], atol=1e-12)
+    assert len(mapped) == len(np.unique(np.floor(points / 0.25), axis=0))  # one point per voxel
+
+
+def test_a_plane_patch_gets_its_normal_and_a_line_its_direction():
+    rng = np.random.default_rng(4)
+    normal = np.array([0.2, -0.3, 0.93])
+    normal /= np.linalg.norm(normal)
+    u = np.cross(normal, [1.0, 0.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(normal, u)
+    plane = rng.uniform(-3, 3, (3000, 2)) @ np.vstack([u, v])
+    planes = VoxelMap(0.25, 1.0, 20, lines=False, dominance=0.05, max_age=1000)
+    planes.add(plane)
+    ids = planes.pair(plane[:50], 1.0, sweep=0)
+    assert (ids >= 0).all()
+    assert np.abs(np.abs(planes.flat_axis()[ids] @ normal) - 1.0).max() < 1e-6
+    direction = np.array([0.6, 0.0, 0.8])
+    line = np.outer(np.linspace(-4, 4, 200), direction) + rng.normal(0, 0.01, (200, 3))
+    lines = VoxelMap(0.25, 1.0, 20, lines=True, dominance=3.0, max_age=1000)
+    lines.add(line)
+    ids = lines.pair(line[80:120], 1.0, sweep=0)
+    assert (ids >= 0).all() and (lines.state.flat[ids] == VALID).all()
+    assert np.abs(np.abs(lines.flat_axis()[ids] @ direction) - 1.0).max() < 1e-3
+
+
+def test_eigh3_matches_numpy():
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        a = rng.normal(size=(3, 3))
+        a = a @ a.T
+        values, vectors = eigh3(a)
+        expected = np.linalg.eigvalsh(a)
+        np.testing.assert_allclose(values, expected, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(vectors @ np.diag(values) @ vectors.T, a, atol=1e-9)
+
+
+def test_deskew_matches_scipy_rotations():
+    rng = np.random.default_rng(6)
+    points, times = rng.normal(0, 10, (100, 3)), rng.random(100)
+    rotvec, trans = np.array([0.01, -0.02, 0.05]), np.array([0.8, 0.1, -0.02])
+    pose = planar_pose(5.0, 6.0, 0.3, z=1.0)
+    moved = Rotation.from_rotvec(times[:, None] * rotvec).apply(points) + (times - 1.0)[:, None] * trans
+    end = Rotation.from_rotvec(rotvec).inv().apply(moved)
+    expected = end @ pose[:3, :3].T + pose[:3, 3]
+    np.testing.assert_allclose(deskew_to_world(points, times, rotvec, trans, pose), expected, atol=1e-12)
+
+
+def _ids(layer: VoxelMap) -> np.ndarray:
+    cells = np.flatnonzero(layer.keys[: layer.cells] >= 0)
+    return np.concatenate([c * PER_CELL + np.arange(layer.count[c]) for c in cells])
+
+
+def test_a_neighbourhood_wider_than_four_map_voxels_is_refused():
+    with pytest.raises(ValueError, match="at most 4 map voxels"):
+        VoxelMap(0.25, 1.5, 20, lines=False, dominance=0.05, max_age=5)
