@@ -1,5 +1,6 @@
 #!/usr/bin/env python
-"""Odometry calibration: drift as % of distance per backend on purpose-built stretches.
+"""Odometry calibration: drift per estimator on purpose-built stretches, every estimator
+registering the identical recorded sweeps.
 
 The ego drives open loop (no estimate feeds back) from rest to 8 m/s in 2 s, then at
 constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration``:
@@ -15,16 +16,22 @@ constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration`
   (d', e')     the same two vans on the poor stretch, unfiltered and filtered
   (a*, b*)     as (a, b) with the facades 8 m closer (10-12 m from the road centre)
 
-Drift % = final xy translation error / distance travelled x 100, mean +- std over seeds.
+Each stretch and seed is driven once; its sweeps are kept and registered by every
+estimator in the same process, so all see the same input and the same machine load.
+Columns: drift = final xy error / distance, z = final height error / distance (both %,
+mean +- std over seeds), ramp = xy error at the end of the 2 s start ramp [m], and the
+registration time per sweep (median and p90 over all sweeps) [ms].
 
     python tools/calibrate_odometry.py [--seeds 3] [--jobs 2] [--backends loam kiss]
-    python tools/calibrate_odometry.py --backends loam --set motion_window=1 --seeds 1   # last-sweep guess
-    python tools/calibrate_odometry.py --backends loam --ramp 0 --seeds 1                 # start at speed
+    python tools/calibrate_odometry.py --backends loam --variant ground-edges:ground_edges=true --seeds 1
+    python tools/calibrate_odometry.py --backends loam --variant last-sweep:motion_window=1 --seeds 1
+    python tools/calibrate_odometry.py --backends loam --ramp 0 --seeds 1          # start at speed
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -44,21 +51,49 @@ STRETCHES = {
     "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False),
     "(b*) the same, hugging the feature side": ("rich_near", 3.5, False),
 }
+COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
 
 
-def one_run(job: tuple[str, str, int, dict, float]) -> tuple[str, str, int, float, float]:
-    from ladfn_sumo.evaluation.calibration import drive_open_loop
-    from ladfn_sumo.evaluation.metrics import drift_metrics
+def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: list[str]) -> dict[str, tuple[str, dict]]:
+    """Name -> (backend, settings): the backends with their defaults, then each variant
+    ``name:key=value,key=value`` of the loam backend (checked here, before any drive)."""
+    from pydantic import ValidationError
+
     from ladfn_sumo.odometry.base import OdometryConfig
 
-    backend, stretch, seed, settings, ramp = job
+    out = {backend: (backend, {}) for backend in backends}
+    for spec in variants:
+        name, _, pairs = spec.partition(":")
+        items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
+        if not name or not items or any(len(item) != 2 for item in items):
+            parser.error(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. ground-edges:ground_edges=true")
+        settings = {key: yaml.safe_load(value) for key, value in items}
+        try:
+            OdometryConfig(loam=settings)
+        except ValidationError as err:
+            first = err.errors()[0]
+            parser.error(f"--variant {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
+        out[name] = ("loam", settings)
+    return out
+
+
+def one_drive(job: tuple[str, int, dict, float, int]) -> list[tuple[str, str, int, dict, np.ndarray]]:
+    """Record one stretch and seed, register it with every estimator (``threads``: this
+    worker's share of the cores)."""
+    from ladfn_sumo.evaluation.calibration import record_open_loop, replay
+    from ladfn_sumo.odometry.base import OdometryConfig
+    from ladfn_sumo.world.world import CastingConfig
+
+    stretch, seed, named, ramp, threads = job
     scene, lateral, filtered = STRETCHES[stretch]
-    config = OdometryConfig(backend=backend, **({backend: settings} if settings else {}))
-    run = drive_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", config,
-                          lateral=lateral, filter_vehicles=filtered, seed=seed, ramp=ramp)
-    metrics = drift_metrics(run.gt, run.est)
-    percent = min(100.0 * metrics.final_drift_m / metrics.distance_m, 999.0)
-    return backend, stretch, seed, percent, 1000.0 * run.seconds_per_sweep
+    recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
+                                 filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads))
+    rows = []
+    for name, (backend, settings) in named.items():
+        run = replay(recording, OdometryConfig(backend=backend, threads=threads,
+                                               **({backend: settings} if settings else {})))
+        rows.append((name, stretch, seed, run.summary(), 1000.0 * run.seconds))
+    return rows
 
 
 def main() -> None:
@@ -66,27 +101,39 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
     parser.add_argument("--backends", nargs="+", default=["loam", "kiss"], choices=["loam", "kiss"])
-    parser.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
-                        help="backend settings to change, e.g. motion_window=1 (the loam backend's guess from the last sweep only)")
+    parser.add_argument("--variant", action="append", default=[], metavar="NAME:KEY=VALUE,...",
+                        help="a loam variant registering the same sweeps, e.g. ground-edges:ground_edges=true")
     parser.add_argument("--ramp", type=float, default=2.0, help="[s] from rest to speed; 0: at speed from the start")
     parser.add_argument("--stretches", nargs="+", default=list(STRETCHES), choices=list(STRETCHES), metavar="NAME")
     args = parser.parse_args()
-    settings = {key: yaml.safe_load(value) for key, value in (item.split("=", 1) for item in args.set)}
-    jobs = [(b, s, seed, settings, args.ramp) for b in args.backends for s in args.stretches for seed in range(args.seeds)]
+    named = estimators(parser, args.backends, args.variant)
+    share = max(1, (os.cpu_count() or 1) // args.jobs)
+    jobs = [(stretch, seed, named, args.ramp, share) for stretch in args.stretches for seed in range(args.seeds)]
     start = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:
-        results = list(pool.map(one_run, jobs))
-    print(f"drift [% of distance], mean +- std over {args.seeds} seeds; registration ms/sweep "
-          f"({args.jobs} jobs on this machine, {time.perf_counter() - start:.0f} s wall)\n")
-    print(f"| stretch | " + " | ".join(f"{b} drift % | {b} ms" for b in args.backends) + " |")
-    print("|---|" + "---|---|" * len(args.backends))
+        results = [row for rows in pool.map(one_drive, jobs) for row in rows]
+    print(f"drift and z [% of distance], mean +- std over {args.seeds} seeds; ramp: xy error [m] at the end of the "
+          f"{args.ramp:g} s start; registration ms a sweep, median / p90 ({args.jobs} jobs, "
+          f"{time.perf_counter() - start:.0f} s wall)\n")
+    header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" for n in named)
+    print(f"| stretch | {header} |\n|---|" + "---|---|---|---|" * len(named))
     for stretch in args.stretches:
         cells = []
-        for backend in args.backends:
-            rows = [r for r in results if r[0] == backend and r[1] == stretch]
-            drift = np.array([r[3] for r in rows])
-            cells += [f"{drift.mean():.2f} +- {drift.std():.2f}", f"{np.mean([r[4] for r in rows]):.0f}"]
+        for name in named:
+            rows = [r for r in results if r[0] == name and r[1] == stretch]
+            for column in COLUMNS:
+                values = np.array([r[3][column] for r in rows])
+                cells.append(f"{values.mean():.2f} +- {values.std():.2f}" if column != "ramp_error_m"
+                             else f"{values.mean():.2f}")
+            ms = np.concatenate([r[4] for r in rows])
+            cells.append(f"{np.median(ms):.0f} / {np.percentile(ms, 90):.0f}")
         print(f"| {stretch} | " + " | ".join(cells) + " |")
+    print("\nregistration time over every sweep of every stretch [ms]:")
+    base = np.concatenate([r[4] for r in results if r[0] == next(iter(named))])
+    for name in named:
+        ms = np.concatenate([r[4] for r in results if r[0] == name])
+        print(f"  {name}: median {np.median(ms):.1f}, p90 {np.percentile(ms, 90):.1f}, mean {ms.mean():.1f}, "
+              f"max {ms.max():.0f}; mean {ms.mean() / base.mean():.2f}x {next(iter(named))}'s")
 
 
 if __name__ == "__main__":

@@ -1,48 +1,83 @@
-"""Open-loop odometry runs: the ego driven at constant speed along a fixed lateral line
-(no estimate feeds back), so drift depends only on the world, the traffic and the
-estimator. ``tools/calibrate_odometry.py`` tabulates them per backend."""
+"""Open-loop odometry runs: the ego driven from rest along a fixed lateral line (no
+estimate feeds back), so drift depends only on the world, the traffic and the estimator.
+
+The sweeps of a drive are recorded once (``record_open_loop``) and can be registered by
+any number of estimators (``replay``): every estimator sees the identical sweeps.
+``tools/calibrate_odometry.py`` tabulates drift per backend; ``tools/bench_odometry.py``
+compares estimators' speed and drift on the same recordings."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ladfn_sumo.cosim import CoSimulation
+from ladfn_sumo.evaluation.metrics import drift_metrics
 from ladfn_sumo.geometry import invert
 from ladfn_sumo.odometry.base import OdometryConfig, make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
-from ladfn_sumo.sensor.lidar import LidarConfig
+from ladfn_sumo.sensor.lidar import LidarConfig, Scan
 from ladfn_sumo.simulation.scenario import load_scenario
 from ladfn_sumo.simulation.scripted import ScriptedEgo
+from ladfn_sumo.world.world import CastingConfig
+
+
+@dataclass(frozen=True)
+class Recording:
+    """The sweeps of one open-loop drive, as the estimators receive them."""
+
+    scans: tuple[Scan, ...]  # vehicle points already dropped when the drive was filtered
+    gt: np.ndarray  # (n, 4, 4) sensor poses at the sweeps' ends, odometry frame (first = I)
+    lidar: LidarConfig
+    ramp_sweeps: int  # sweeps until the end of the start ramp
 
 
 @dataclass(frozen=True)
 class OpenLoopRun:
     gt: np.ndarray  # (n, 4, 4) sensor poses in the odometry frame (first = I)
     est: np.ndarray  # (n, 4, 4) the odometry's estimates
-    seconds_per_sweep: float  # wall time of registration alone
+    seconds: np.ndarray  # (n,) wall time of each registration
+    ramp_sweeps: int
+
+    @property
+    def seconds_per_sweep(self) -> float:
+        return float(self.seconds.mean())
+
+    def summary(self) -> dict[str, float]:
+        """Drift and height error as % of distance, the xy error at the end of the start
+        ramp [m], and registration time per sweep [ms]: median, p90, mean."""
+        metrics = drift_metrics(self.gt, self.est)
+        ramp = min(self.ramp_sweeps, len(self.gt)) - 1
+        ms = 1000.0 * self.seconds
+        return {
+            "drift_pct": min(100.0 * metrics.final_drift_m / metrics.distance_m, 999.0),
+            "z_pct": min(100.0 * abs(self.est[-1, 2, 3] - self.gt[-1, 2, 3]) / metrics.distance_m, 999.0),
+            "ramp_error_m": float(np.linalg.norm(self.est[ramp, :2, 3] - self.gt[ramp, :2, 3])),
+            "ms_median": float(np.median(ms)),
+            "ms_p90": float(np.percentile(ms, 90)),
+            "ms_mean": float(ms.mean()),
+        }
 
 
-def drive_open_loop(
+def record_open_loop(
     scenario_path: Path,
-    odometry: OdometryConfig,
     lateral: float | None = None,
     distance: float | None = None,
     filter_vehicles: bool = False,
     seed: int = 0,
     lidar: LidarConfig | None = None,
     ramp: float = 2.0,
-) -> OpenLoopRun:
+    casting: CastingConfig | None = None,
+) -> Recording:
     """Drive ``distance`` metres (default: the ego's run length) along Y = ``lateral``
     (default: the ego's start lane), from rest to the scenario's cruise speed in ``ramp``
-    seconds, and register every sweep."""
-    import time
-
+    seconds, and keep every sweep."""
     scenario = load_scenario(scenario_path)
     lidar = lidar or LidarConfig()
-    with CoSimulation(scenario, seed, lidar=lidar) as sim:
+    with CoSimulation(scenario, seed, lidar=lidar, casting=casting) as sim:
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp)
@@ -50,16 +85,26 @@ def drive_open_loop(
         length = distance or scenario.run_length or 100.0
         ticks = int(round((length / scenario.cruise_speed + 0.5 * ramp) / dt))
         sim.tick(ego.pose(0.0))  # settle on the line; this sweep is not used
-        estimator = make_odometry(odometry, lidar)
-        gt, est, spent = [], [], 0.0
+        scans, gt = [], []
         for k in range(1, ticks + 1):
             scan = sim.tick(ego.pose(k * dt)).scan
-            if filter_vehicles:
-                scan = drop_vehicles(scan)
-            clock = time.perf_counter()
-            est.append(estimator.register(scan.points, scan.time, scan.ring))
-            spent += time.perf_counter() - clock
+            scans.append(drop_vehicles(scan) if filter_vehicles else scan)
             gt.append(sim.sensor_pose(sim.ego_pose))
     gt = np.asarray(gt)
-    gt = np.einsum("ij,njk->nik", invert(gt[0]), gt)
-    return OpenLoopRun(gt, np.asarray(est), spent / ticks)
+    return Recording(tuple(scans), np.einsum("ij,njk->nik", invert(gt[0]), gt), lidar, int(round(ramp / dt)))
+
+
+def replay(recording: Recording, odometry: OdometryConfig) -> OpenLoopRun:
+    """Register every sweep of ``recording`` with a fresh estimator, timing each."""
+    estimator = make_odometry(odometry, recording.lidar)
+    est, seconds = [], []
+    for scan in recording.scans:
+        clock = time.perf_counter()
+        est.append(estimator.register(scan.points, scan.time, scan.ring))
+        seconds.append(time.perf_counter() - clock)
+    return OpenLoopRun(recording.gt, np.asarray(est), np.asarray(seconds), recording.ramp_sweeps)
+
+
+def drive_open_loop(scenario_path: Path, odometry: OdometryConfig, **drive) -> OpenLoopRun:
+    """Record a drive (``record_open_loop``'s arguments) and register it."""
+    return replay(record_open_loop(scenario_path, **drive), odometry)
