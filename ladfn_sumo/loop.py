@@ -27,7 +27,7 @@ from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.errors import ScenarioError
 from ladfn_sumo.evaluation.metrics import drift_metrics, drift_over_time, path_length
-from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
+from ladfn_sumo.geometry import invert, planar_pose, transform_points, voxel_pick, yaw_of
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -52,6 +52,7 @@ class RunResult:
     timing: dict[str, float] = field(default_factory=dict)  # [s] per stage
     layout: object = None
     ego_id: str = ""
+    stage_ticks: dict[str, np.ndarray] = field(default_factory=dict)  # [s] per stage and tick; "tick": the whole
 
 
 class ClosedLoop:
@@ -127,6 +128,7 @@ class ClosedLoop:
             if record.count % MAP_EVERY == 1:
                 record.map_add(transform_points(world_sensor, scan.points))
             _lap(timing, "record", clock)
+            record.clock(timing)
             s_true, y_true = frame.to_frenet(np.array([[true.x, true.y]]))[0]
             if progress is not None:
                 progress(min(s_true - s0, goal - s0), goal - s0)
@@ -208,6 +210,18 @@ class _Recorder:
         self.times, self.gt, self.est, self.gt_xy, self.est_xy = [], [], [], [], []
         self.traffic: dict[str, list[tuple[float, float]]] = {}
         self._map: list[np.ndarray] = []
+        self._clock: list[tuple[float, dict]] = [(time.perf_counter(), {})]  # wall clock and stage totals a tick
+
+    def clock(self, timing: dict) -> None:
+        """Mark the end of a tick: its wall time and its share of each stage follow."""
+        self._clock.append((time.perf_counter(), dict(timing)))
+
+    def stage_ticks(self) -> dict[str, np.ndarray]:
+        walls, totals = zip(*self._clock)
+        stages = sorted(set().union(*totals))
+        ticks = {stage: np.diff([t.get(stage, 0.0) for t in totals]) for stage in stages}
+        ticks["tick"] = np.diff(walls)
+        return ticks
 
     @property
     def count(self) -> int:
@@ -223,9 +237,7 @@ class _Recorder:
             self.traffic.setdefault(v.id, []).append((v.x, v.y))
 
     def map_add(self, points: np.ndarray) -> None:
-        keys = np.floor(points / MAP_VOXEL).astype(np.int64)
-        _, first = np.unique(keys, axis=0, return_index=True)
-        self._map.append(points[first])
+        self._map.append(points[voxel_pick(points, MAP_VOXEL)])
 
     def result(self, loop: ClosedLoop, end_reason: str, teleported: list[str], timing: dict, duration: float) -> RunResult:
         cfg = loop.config
@@ -246,10 +258,9 @@ class _Recorder:
         })
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
         if len(points):
-            keys = np.floor(points / MAP_VOXEL).astype(np.int64)
-            points = points[np.unique(keys, axis=0, return_index=True)[1]]
+            points = points[voxel_pick(points, MAP_VOXEL)]
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
-                         self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id)
+                         self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id, self.stage_ticks())
 
 
 def drift_profile(result: RunResult) -> tuple[np.ndarray, np.ndarray]:
