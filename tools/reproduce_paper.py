@@ -15,6 +15,7 @@ sweep resumes where it stopped. Writes OUT/results.csv (a row a run), OUT/summar
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -74,7 +75,8 @@ def main(argv=None) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     args = parse(argv)
-    all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry)
+    share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
+    all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share)
     todo = [job for job in all_jobs if not sweep.done(job, args.out)]
     print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {args.jobs} workers")
     start, failed = time.perf_counter(), []

@@ -37,6 +37,7 @@ class Job:
     lidar_range: float
     seed: int
     odometry: str
+    threads: int = 0  # the worker's share of the cores for casting and pairing (0: all)
 
     @property
     def folder(self) -> str:
@@ -44,8 +45,8 @@ class Job:
         return f"{self.scene}/{self.odometry}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
 
 
-def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries) -> list[Job]:
-    return [Job(str(s), s.stem, label, float(r), seed, odo)
+def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0) -> list[Job]:
+    return [Job(str(s), s.stem, label, float(r), seed, odo, threads)
             for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
 
 
@@ -58,7 +59,8 @@ def run_job(job: Job, out: Path) -> dict:
 
     method, filtered = METHODS[job.label]
     config = load_config(None, {"run": {"method": method, "filter": filtered, "seed": job.seed},
-                                "lidar": {"range": job.lidar_range}, "odometry": {"backend": job.odometry}})
+                                "lidar": {"range": job.lidar_range}, "casting": {"threads": job.threads},
+                                "odometry": {"backend": job.odometry, "threads": job.threads}})
     result = ClosedLoop(load_scenario(job.scenario), config).run()
     write_results(out / job.folder, result, dump_config(config))
     return result.metrics
