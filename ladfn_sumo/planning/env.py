@@ -39,28 +39,7 @@ from highway_env.vehicle.kinematics import Vehicle
 
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
-
-X_SCALE, Y_SCALE, V_SCALE = 50.0, 10.0, 5.0  # [m], [m], [m/step]
-REL_X_SCALE = 25.0  # [m] traffic ahead/behind the ego
-HEAD = 6  # observation entries before the traffic slots
-
-
-def observation_size(slots: int) -> int:
-    return HEAD + 4 * slots
-
-
-def encode(state: PlannerState, slots: int, step: int, duration: int) -> np.ndarray:
-    """The observation vector of a state ``step`` steps into an episode of ``duration``
-    (see module docstring)."""
-    elapsed = min(step / duration, 1.0)
-    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE, elapsed]
-    rel = state.traffic[:, :2] - (state.x_e, state.y_e)
-    order = np.argsort(np.hypot(rel[:, 0], rel[:, 1]))[:slots]
-    slot = np.zeros((slots, 4))
-    for k, i in enumerate(order):
-        slot[k] = (1.0, rel[i, 0] / REL_X_SCALE, rel[i, 1] / Y_SCALE, state.traffic[i, 2] / V_SCALE)
-    return np.clip(np.r_[head, slot.ravel()], -1.0, 1.0).astype(np.float32)
-
+from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 
 class StateObservation(ObservationType):
     def __init__(self, env: "WaypointEnv", slots: int = 2, **kwargs) -> None:
@@ -100,7 +79,7 @@ class WaypointEnv(AbstractEnv):
             "action": {"type": "LadfnWaypoint"},
             "simulation_frequency": 1,  # one transition per planner step
             "policy_frequency": 1,
-            "duration": 10,  # [steps]
+            "duration": EPISODE_STEPS,  # [steps]
             "step_duration": 0.4,  # [s] one planner step
             "cruise_speed": 8.0,  # [m/s] the speed the progress term rewards most
             "max_traffic": 2,  # vehicles, 0..max_traffic per episode

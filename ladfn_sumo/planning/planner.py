@@ -20,7 +20,7 @@ from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
-from ladfn_sumo.planning.env import WaypointEnv, encode, observation_size
+from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 from ladfn_sumo.planning.evaluate import act
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 from ladfn_sumo.planning.training import load_model
@@ -50,7 +50,7 @@ class Planner:
         self.config = config
         trained = self._check_card(path.with_suffix(".json"))
         # [steps] the training episode, for the elapsed-steps input
-        self.duration = int(trained.get("duration", WaypointEnv.default_config()["duration"]))
+        self.duration = int(trained.get("duration", EPISODE_STEPS))
         self.reward_config = RewardConfig(**trained.get("reward", {}))  # the safety mask's distances
         try:
             self.model = load_model(path)
