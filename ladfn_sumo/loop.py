@@ -27,7 +27,7 @@ from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.errors import ScenarioError
 from ladfn_sumo.evaluation.metrics import drift_metrics, drift_over_time, path_length
-from ladfn_sumo.geometry import invert, planar_pose, transform_points, voxel_pick, yaw_of
+from ladfn_sumo.geometry import invert, planar_pose, transform_points, voxel_keys, voxel_pick, yaw_of
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -209,7 +209,8 @@ class _Recorder:
     def __init__(self) -> None:
         self.times, self.gt, self.est, self.gt_xy, self.est_xy = [], [], [], [], []
         self.traffic: dict[str, list[tuple[float, float]]] = {}
-        self._map: list[np.ndarray] = []
+        self._map: list[np.ndarray] = []  # points of voxels not mapped before
+        self._mapped = np.zeros(0, dtype=np.int64)  # sorted voxel keys of the map
         self._clock: list[tuple[float, dict]] = [(time.perf_counter(), {})]  # wall clock and stage totals a tick
 
     def clock(self, timing: dict) -> None:
@@ -237,7 +238,12 @@ class _Recorder:
             self.traffic.setdefault(v.id, []).append((v.x, v.y))
 
     def map_add(self, points: np.ndarray) -> None:
-        self._map.append(points[voxel_pick(points, MAP_VOXEL)])
+        """The first point of each voxel not mapped yet (what is mapped stays put)."""
+        points = points[voxel_pick(points, MAP_VOXEL)]
+        keys = voxel_keys(points, MAP_VOXEL)
+        fresh = ~np.isin(keys, self._mapped, assume_unique=True)
+        self._map.append(points[fresh])
+        self._mapped = np.union1d(self._mapped, keys[fresh])
 
     def result(self, loop: ClosedLoop, end_reason: str, teleported: list[str], timing: dict, duration: float) -> RunResult:
         cfg = loop.config
@@ -257,8 +263,6 @@ class _Recorder:
             "teleported": teleported,
         })
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
-        if len(points):
-            points = points[voxel_pick(points, MAP_VOXEL)]
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
                          self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id, self.stage_ticks())
 

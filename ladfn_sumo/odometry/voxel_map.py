@@ -54,10 +54,11 @@ class VoxelMap:
         self.origin = np.zeros((capacity, 3))  # corner of each cell
         self.count = np.zeros(capacity, dtype=np.int64)  # points in each cell
         self.occupied = np.zeros(capacity, dtype=np.uint64)  # voxel occupancy bits
-        self.points = np.zeros((capacity, PER_CELL, 3))
-        self.axis = np.zeros((capacity, PER_CELL, 3))  # unit normal (planes) or direction (lines)
+        # float32: 0.1 mm at 2 km from the start, and half the memory of a mostly empty layout
+        self.points = np.zeros((capacity, PER_CELL, 3), dtype=np.float32)
+        self.axis = np.zeros((capacity, PER_CELL, 3), dtype=np.float32)  # unit normal (planes) or direction (lines)
         self.state = np.zeros((capacity, PER_CELL), dtype=np.int8)
-        self.stamp = np.zeros((capacity, PER_CELL), dtype=np.int64)  # sweep of the fit
+        self.stamp = np.zeros((capacity, PER_CELL), dtype=np.int32)  # sweep of the fit
         self.keys = np.full(capacity, EMPTY, dtype=np.int64)  # hash key of each cell (EMPTY: free slot)
         self.free = np.zeros(capacity, dtype=np.int64)
         self.free_count = 0
