@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 
 def planar_pose(x: float, y: float, yaw: float, z: float = 0.0) -> np.ndarray:
@@ -40,8 +41,29 @@ def voxel_keys(points: np.ndarray, size: float) -> np.ndarray:
 
 
 def voxel_pick(points: np.ndarray, size: float) -> np.ndarray:
-    """Indices of the first point in each occupied voxel."""
+    """Indices (ascending) of the first point in each occupied voxel."""
     if len(points) == 0:
         return np.zeros(0, dtype=np.int64)
-    _, first = np.unique(voxel_keys(points, size), return_index=True)
-    return np.sort(first)
+    return _first_of_each(voxel_keys(points, size))
+
+
+@njit(cache=True)
+def _first_of_each(keys):
+    """Indices of the first occurrence of each key, in order: one pass over an
+    open-addressing table (keys are non-negative)."""
+    size = 1
+    while size < 2 * len(keys):
+        size *= 2
+    table = np.full(size, -1, dtype=np.int64)
+    out = np.empty(len(keys), dtype=np.int64)
+    n = 0
+    for i in range(len(keys)):
+        h = np.uint64(keys[i]) * np.uint64(0x9E3779B97F4A7C15)
+        j = np.int64((h >> np.uint64(20)) & np.uint64(size - 1))
+        while table[j] != -1 and table[j] != keys[i]:
+            j = (j + 1) & (size - 1)
+        if table[j] == -1:
+            table[j] = keys[i]
+            out[n] = i
+            n += 1
+    return out[:n]

@@ -241,9 +241,11 @@ class _Recorder:
         """The first point of each voxel not mapped yet (what is mapped stays put)."""
         points = points[voxel_pick(points, MAP_VOXEL)]
         keys = voxel_keys(points, MAP_VOXEL)
-        fresh = ~np.isin(keys, self._mapped, assume_unique=True)
+        at = np.minimum(np.searchsorted(self._mapped, keys), max(len(self._mapped) - 1, 0))
+        fresh = ~(self._mapped[at] == keys) if len(self._mapped) else np.ones(len(keys), dtype=bool)
         self._map.append(points[fresh])
-        self._mapped = np.union1d(self._mapped, keys[fresh])
+        new = np.sort(keys[fresh])
+        self._mapped = np.insert(self._mapped, np.searchsorted(self._mapped, new), new)
 
     def result(self, loop: ClosedLoop, end_reason: str, teleported: list[str], timing: dict, duration: float) -> RunResult:
         cfg = loop.config
