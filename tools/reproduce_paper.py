@@ -6,10 +6,17 @@ Stanley + F, LADFN, LADFN + F} x LIDAR ranges {45, 50, 55} m x seeds.
     python tools/reproduce_paper.py --quick         # scene 3 (or --scenes), Stanley + F and LADFN + F, 45 m, 1 seed
     python tools/reproduce_paper.py --jobs 2 --seeds 3 --odometry loam kiss
     python tools/reproduce_paper.py --backend ray   # the same runs as Ray tasks (pip install ray)
+    python tools/reproduce_paper.py --backend ray --address HEAD:6379   # on a cluster (or set RAY_ADDRESS)
 
 Each run writes its own folder under OUT; finished runs are skipped, so an interrupted
-sweep resumes where it stopped. Writes OUT/results.csv (a row a run), OUT/summary.md
-(mean +- std over seeds, LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
+sweep resumes where it stopped. With Ray, the code and the shipped model travel to the
+workers as the runtime_env's working directory and each scenario's files with its task;
+a task returns its run's metrics and files and the driver writes them, so OUT, resume
+and results.csv live on the driver's disk only. The nodes need the project's
+dependencies installed.
+
+Writes OUT/results.csv (a row a run), OUT/summary.md (mean +- std over seeds,
+LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
 """
 
 from __future__ import annotations
@@ -35,8 +42,13 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--ranges", nargs="+", type=float, default=list(sweep.RANGES))
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
     parser.add_argument("--odometry", nargs="+", default=["loam"], choices=["loam", "kiss"])
-    parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="local: worker processes, one SUMO each (default 2); ray: runs in flight at once, "
+                             "one CPU each (default 0: as many as the cluster's CPUs take)")
     parser.add_argument("--backend", choices=["local", "ray"], default="local")
+    parser.add_argument("--address", default=None,
+                        help="ray: the cluster to join, e.g. 10.0.0.5:6379 (default: $RAY_ADDRESS, else a Ray "
+                             "started on this machine)")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "paper")
     parser.add_argument("--quick", action="store_true", help="a small subset, for a smoke check")
     args = parser.parse_args(argv)
@@ -44,31 +56,36 @@ def parse(argv=None) -> argparse.Namespace:
         args.scenes = args.scenes or [ROOT / "scenarios" / "scene3.sumocfg"]
         args.methods, args.ranges, args.seeds = ["Vanilla Stanley + F", "LADFN + F"], [45.0], 1
     args.scenes = args.scenes or sorted((ROOT / "scenarios").glob("scene*.sumocfg"))
+    if args.jobs is None:
+        args.jobs = 2 if args.backend == "local" else 0
+    if args.jobs < (1 if args.backend == "local" else 0):
+        parser.error(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
+    if args.address and args.backend != "ray":
+        parser.error("--address is for --backend ray")
     return args
 
 
-def execute(todo, out: Path, jobs: int, backend: str, report) -> list:
-    if backend == "ray":
-        try:
-            import ray
-        except ImportError:
-            sys.exit("error: --backend ray needs Ray: pip install 'ladfn_sumo[ray]'")
-        ray.init(ignore_reinit_error=True)
-        remote = ray.remote(num_cpus=1, max_calls=1)(sweep.run_job_safely)
-        pending = [remote.remote(job, out) for job in todo]
-        results = []
-        while pending:
-            ready, pending = ray.wait(pending)
-            for result in ray.get(ready):
-                results.append(result)
-                report(result)
-        return results
-    results = []
+def execute(todo, out: Path, jobs: int, report) -> None:
     with ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1) as pool:  # a fresh process per run
         for future in as_completed([pool.submit(sweep.run_job_safely, job, out) for job in todo]):
-            results.append(future.result())
-            report(results[-1])
-    return results
+            report(future.result())
+
+
+def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None:
+    try:
+        import ray  # noqa: F401
+    except ImportError:
+        sys.exit("error: --backend ray needs Ray: pip install 'ladfn_sumo[ray]'")
+    from ladfn_sumo.evaluation import cluster
+
+    try:
+        outcomes = cluster.execute(todo, out, jobs, address, report)
+    except ConnectionError as err:
+        print(f"error: --address {address or os.environ.get('RAY_ADDRESS')}: no Ray cluster there ({err}); "
+              "start one with `ray start --head` or fix the address", file=sys.stderr)
+        sys.exit(2)
+    nodes = sorted({o.node for o in outcomes})
+    print(f"{len(outcomes)} runs on {len(nodes)} Ray node{'s' if len(nodes) != 1 else ''}: {', '.join(nodes)}")
 
 
 def main(argv=None) -> None:
@@ -78,18 +95,28 @@ def main(argv=None) -> None:
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
     all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share)
     todo = [job for job in all_jobs if not sweep.done(job, args.out)]
-    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {args.jobs} workers")
-    start, failed = time.perf_counter(), []
+    workers = f"{args.jobs} workers" if args.backend == "local" else \
+        f"Ray, {args.jobs or 'as many as the cluster takes'} at a time"
+    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {workers}")
+    start, failed, finished = time.perf_counter(), [], []
     with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
         task = bar.add_task("runs", total=len(todo))
 
         def report(result) -> None:
             job, metrics, error = result
-            if metrics is None:
-                failed.append((job, error))
+            (finished if metrics is not None else failed).append((job, error))
             bar.advance(task)
 
-        execute(todo, args.out, args.jobs, args.backend, report)
+        try:
+            if args.backend == "ray":
+                execute_ray(todo, args.out, args.jobs, args.address, report)
+            else:
+                execute(todo, args.out, args.jobs, report)
+        except KeyboardInterrupt:
+            bar.stop()
+            print(f"interrupted after {len(finished)} of {len(todo)} runs; the finished ones are kept, "
+                  "run the same command again to resume", file=sys.stderr)
+            sys.exit(130)
     wall = time.perf_counter() - start
     rows = sweep.collect(all_jobs, args.out)
     args.out.mkdir(parents=True, exist_ok=True)

@@ -132,5 +132,5 @@ def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Seque
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
     fig.tight_layout(rect=(0, 0.04, 1, 1))
     fig.savefig(path, dpi=130)
-    fig.savefig(Path(path).with_suffix(".pdf"))
+    fig.savefig(Path(path).with_suffix(".pdf"), metadata={"CreationDate": None})  # the same bytes every time
     plt.close(fig)

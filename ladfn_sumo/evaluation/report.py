@@ -40,12 +40,31 @@ def write_results(out: Path, result, config_text: str) -> Path:
         o3d.io.write_point_cloud(str(stage / "map.ply"), cloud)
         (stage / "timing.json").write_text(json.dumps({k: round(v, 4) for k, v in result.timing.items()}, indent=2) + "\n")
         (stage / "metrics.json").write_text(json.dumps(result.metrics, indent=2, sort_keys=True) + "\n")
-        out.mkdir(exist_ok=True)
-        for name in FILES:  # metrics.json last: its presence means the folder is complete
-            os.replace(stage / name, out / name)
+        _commit(stage, out, FILES)
     finally:
         shutil.rmtree(stage, ignore_errors=True)
     return out
+
+
+def write_files(out: Path, files: dict[str, bytes]) -> Path:
+    """A results folder from its files' bytes (a run made elsewhere), staged and moved as
+    ``write_results`` does."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}."))
+    try:
+        for name, data in files.items():
+            (stage / name).write_bytes(data)
+        _commit(stage, out, sorted(files, key=lambda name: name == "metrics.json"))
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+    return out
+
+
+def _commit(stage: Path, out: Path, names) -> None:
+    out.mkdir(exist_ok=True)
+    for name in names:  # metrics.json last: its presence means the folder is complete
+        os.replace(stage / name, out / name)
 
 
 def trajectory_plot(path: Path, result) -> None:

@@ -4,6 +4,7 @@ resume logic, and a --quick sweep end to end on a tiny scene."""
 from __future__ import annotations
 
 import csv
+import os
 import subprocess
 import sys
 
@@ -65,3 +66,52 @@ def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0 and "2 runs, 2 already done, 0 to run" in second.stdout
     assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
+
+
+def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_path):
+    """Two Ray nodes on this machine; the driver runs in a folder of its own and the scene
+    lives outside the project, so nothing but the task's return can bring a run back."""
+    ray = pytest.importorskip("ray")
+    from ray.cluster_utils import Cluster
+
+    scenes = tmp_path / "scene"
+    scenes.mkdir()
+    straight_network(scenes, length=120.0)
+    routes(scenes, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" departSpeed="0"/>',
+           run_length=30.0)
+    scene = write_sumocfg(scenes, "n.net.xml", "r.rou.xml", name="tiny")
+    driver = tmp_path / "driver"
+    driver.mkdir()
+    tool = str(ROOT / "tools" / "reproduce_paper.py")
+
+    def sweep_into(out, *extra):
+        command = [sys.executable, tool, "--quick", "--scenes", str(scene), "--out", str(out), *extra]
+        return subprocess.run(command, capture_output=True, text=True, cwd=driver)
+
+    local = sweep_into(tmp_path / "local", "--jobs", "2")
+    assert local.returncode == 0, local.stderr[-2000:]
+    cluster = Cluster(initialize_head=True, connect=False,
+                      head_node_args={"num_cpus": 1, "object_store_memory": 100 * 2**20})
+    cluster.add_node(num_cpus=1, object_store_memory=100 * 2**20)
+    try:
+        cluster.wait_for_nodes()
+        out = tmp_path / "ray"
+        first = sweep_into(out, "--backend", "ray", "--address", cluster.address)
+        assert first.returncode == 0, first.stderr[-3000:]
+        assert "2 runs, 0 already done, 2 to run on Ray" in first.stdout
+        assert "2 runs on 2 Ray nodes" in first.stdout, first.stdout
+        assert not list(driver.iterdir()), "the driver's working folder stays untouched"
+        files = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
+        assert files == sorted(p.relative_to(tmp_path / "local") for p in (tmp_path / "local").rglob("*") if p.is_file())
+        for name in files:  # the same bytes as the local backend's, wall times aside
+            if name.name != "timing.json":
+                assert (out / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name
+        stamps = {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
+        env = {**os.environ, "RAY_ADDRESS": cluster.address}
+        second = subprocess.run([sys.executable, tool, "--quick", "--scenes", str(scene), "--out", str(out),
+                                 "--backend", "ray"], capture_output=True, text=True, cwd=driver, env=env)
+        assert second.returncode == 0 and "2 runs, 2 already done, 0 to run" in second.stdout, second.stderr[-2000:]
+        assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
+    finally:
+        cluster.shutdown()
+        ray.shutdown()
