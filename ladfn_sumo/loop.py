@@ -13,6 +13,7 @@ planner's waypoints, replanned every ``replan_every`` seconds). ``filter`` is "+
 
 from __future__ import annotations
 
+import gc
 import math
 import time
 from dataclasses import dataclass, field
@@ -72,11 +73,14 @@ class ClosedLoop:
         try:
             return self._run(progress)
         finally:
+            gc.unfreeze()
             self.sim.close()
 
     def _run(self, progress) -> RunResult:
         cfg, sim = self.config, self.sim
         box = sim.start()
+        gc.collect()  # the world, the models and the modules live for the whole run: out of the
+        gc.freeze()  # collector's sight, so its full passes (0.6 s a run of scene 3) scan only the run's own objects
         frame = sim.frame
         s0, y0 = frame.to_frenet(np.array([[box.x, box.y]]))[0]
         goal = self._goal(s0)

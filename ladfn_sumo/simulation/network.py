@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import sumolib
+from numba import njit
 
 from ladfn_sumo.errors import ScenarioError
 
@@ -91,22 +92,8 @@ class RouteFrame:
 
     def to_frenet(self, xy: np.ndarray) -> np.ndarray:
         """(n, 2) world points -> (n, 2) of (X, Y); beyond the ends the end segments extend."""
-        xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        rel = xy[:, None, :] - self.points[None, :-1, :]  # (n, m, 2)
-        along = np.einsum("nmk,mk->nm", rel, self._seg_dir)
-        t = np.clip(along, 0.0, self._seg_len)
-        t[:, 0] = np.minimum(along[:, 0], self._seg_len[0])  # extend before the start
-        t[:, -1] = np.maximum(along[:, -1], 0.0)  # and after the end
-        if len(self._seg_len) == 1:
-            t[:, 0] = along[:, 0]
-        foot = self.points[None, :-1, :] + t[..., None] * self._seg_dir[None]
-        dist = np.linalg.norm(xy[:, None, :] - foot, axis=2)
-        best = np.argmin(dist, axis=1)
-        rows = np.arange(len(xy))
-        d = self._seg_dir[best]
-        r = rel[rows, best]
-        lateral = d[:, 0] * r[:, 1] - d[:, 1] * r[:, 0]
-        return np.column_stack([self._s[best] + t[rows, best], lateral])
+        xy = np.ascontiguousarray(np.atleast_2d(np.asarray(xy, dtype=float)))
+        return _to_frenet(xy, self.points, self._seg_dir, self._seg_len, self._s)
 
     def to_world(self, frenet: np.ndarray) -> np.ndarray:
         """(n, 2) of (X, Y) -> (n, 2) world points."""
@@ -182,3 +169,33 @@ def _left_normals(line: np.ndarray) -> np.ndarray:
     tangent = np.gradient(line, axis=0)
     tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
     return np.column_stack([-tangent[:, 1], tangent[:, 0]])
+
+
+@njit(cache=True)
+def _to_frenet(xy, points, seg_dir, seg_len, s):  # pragma: no cover - compiled
+    """Each point's nearest segment (the first of equals) and its (X, Y) on it; one pass,
+    no (n, segments) temporaries (the y_c of a sweep's edges took 3 ms a tick on a curve)."""
+    m = len(seg_len)
+    out = np.empty((len(xy), 2))
+    for i in range(len(xy)):
+        best, best_dist, best_t = 0, np.inf, 0.0
+        for j in range(m):
+            rx, ry = xy[i, 0] - points[j, 0], xy[i, 1] - points[j, 1]
+            along = rx * seg_dir[j, 0] + ry * seg_dir[j, 1]
+            if m == 1:
+                t = along  # one segment: a line
+            elif j == 0:
+                t = min(along, seg_len[0])  # extends before the start
+            elif j == m - 1:
+                t = max(along, 0.0)  # and after the end
+            else:
+                t = min(max(along, 0.0), seg_len[j])
+            fx = xy[i, 0] - (points[j, 0] + t * seg_dir[j, 0])
+            fy = xy[i, 1] - (points[j, 1] + t * seg_dir[j, 1])
+            dist = np.sqrt(fx * fx + fy * fy)
+            if dist < best_dist:
+                best, best_dist, best_t = j, dist, t
+        rx, ry = xy[i, 0] - points[best, 0], xy[i, 1] - points[best, 1]
+        out[i, 0] = s[best] + best_t
+        out[i, 1] = seg_dir[best, 0] * ry - seg_dir[best, 1] * rx
+    return out

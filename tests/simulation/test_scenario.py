@@ -80,3 +80,30 @@ def test_preview_tool_reports_bad_input_in_one_line(tmp_path):
     assert done.returncode != 0
     assert done.stderr.strip().count("\n") == 0 and "x.sumocfg" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_route_frame_of_the_curved_scene_agrees_with_shapely():
+    """(X, Y) of points near scene 2's curved centre line: X is shapely's projection, |Y|
+    the distance to the line, Y > 0 left of it; to_world inverts it."""
+    import numpy as np
+    import shapely
+
+    from ladfn_sumo.simulation.network import load_network, route_frame
+
+    scenario = load_scenario(ROOT / "scenarios" / "scene2.sumocfg")
+    frame = route_frame(load_network(scenario.net_file), scenario.ego_route, scenario.net_file)
+    line = shapely.LineString(frame.points)
+    rng = np.random.default_rng(0)
+    s = rng.uniform(1.0, frame.length - 1.0, 500)
+    lateral = rng.uniform(-6.0, 6.0, 500)  # within a road's half width: the nearest point is unique
+    xy = frame.to_world(np.column_stack([s, lateral]))
+    frenet = frame.to_frenet(xy)
+    points = shapely.points(xy)
+    assert np.allclose(frenet[:, 0], shapely.line_locate_point(line, points), atol=1e-6)
+    assert np.allclose(np.abs(frenet[:, 1]), shapely.distance(line, points), atol=1e-6)
+    heading = frame.heading(frenet[:, 0])
+    left = np.column_stack([-np.sin(heading), np.cos(heading)])
+    foot = np.column_stack([shapely.get_x(shapely.line_interpolate_point(line, frenet[:, 0])),
+                            shapely.get_y(shapely.line_interpolate_point(line, frenet[:, 0]))])
+    assert np.all(np.sign(np.einsum("ij,ij->i", xy - foot, left)) == np.sign(frenet[:, 1]))
+    assert np.allclose(frame.to_frenet(frame.to_world(frenet)), frenet, atol=1e-9)
