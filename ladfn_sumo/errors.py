@@ -1,11 +1,19 @@
 """Errors a user can fix: each carries one sentence naming the file (or value) and the fix.
 
-The CLI and tools print ``str(error)`` and exit with status 2 instead of a traceback.
+The CLI and every tool print ``error: <sentence>`` and exit with status 2 instead of a
+traceback (``fail``); Ctrl-C or SIGTERM ends them with one line and status 130
+(``interruptible``), having written nothing half-way.
 """
 
 from __future__ import annotations
 
+import signal
+import sys
 from pathlib import Path
+from typing import NoReturn
+
+EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for Ctrl-C
 
 
 class LadfnError(Exception):
@@ -22,3 +30,28 @@ class ScenarioError(LadfnError):
 
 class ConfigError(LadfnError):
     """A configuration value is out of range or misspelled."""
+
+
+class OutputError(LadfnError):
+    """A results folder cannot be written, or holds a finished run that would be replaced."""
+
+
+def fail(message: str) -> NoReturn:
+    """One line on stderr, exit status 2: the convention for bad input across the CLI and tools."""
+    print(f"error: {message}", file=sys.stderr)
+    sys.exit(EXIT_BAD_INPUT)
+
+
+def interruptible() -> None:
+    """Make SIGTERM behave as Ctrl-C (a KeyboardInterrupt), so that both unwind through the
+    same ``finally`` blocks: staging folders removed, SUMO closed."""
+    signal.signal(signal.SIGTERM, _interrupt)
+
+
+def interrupted(what: str) -> NoReturn:
+    print(f"interrupted: {what}", file=sys.stderr)
+    sys.exit(EXIT_INTERRUPTED)
+
+
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt

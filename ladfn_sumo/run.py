@@ -14,11 +14,10 @@ accumulated point cloud, placed with the estimated poses) and timing.json.
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
-from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -32,6 +31,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--seed", type=int, default=None, help="default: 0")
     parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml", help="settings that differ from the defaults")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="default: results/<scene>_<method>[_f]")
+    parser.add_argument("--overwrite", action="store_true", help="replace a finished run already in --out")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser.parse_args(argv)
 
@@ -52,15 +52,23 @@ def overrides(args: argparse.Namespace) -> dict:
 
 
 def run(args: argparse.Namespace) -> dict:
+    from ladfn_sumo.evaluation.outputs import check_out
+
+    if args.out is not None:  # writable? first: the stages' imports alone take seconds
+        check_out(args.out, overwrite=True)
+
     from ladfn_sumo.config import dump_config, load_config
-    from ladfn_sumo.evaluation.report import write_results
-    from ladfn_sumo.loop import ClosedLoop
     from ladfn_sumo.simulation.scenario import load_scenario
 
     config = load_config(args.config, overrides(args))
     scenario = load_scenario(args.scenario)
     name = f"{scenario.name}_{config.run.method}{'_f' if config.run.filter else ''}"
     out = args.out or Path("results") / name
+    check_out(out, args.overwrite)  # before anything is simulated
+
+    from ladfn_sumo.evaluation.report import write_results
+    from ladfn_sumo.loop import ClosedLoop
+
     loop = ClosedLoop(scenario, config)
     start = time.perf_counter()
     if args.quiet:
@@ -68,10 +76,11 @@ def run(args: argparse.Namespace) -> dict:
     else:
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-        with Progress(TextColumn(f"[bold]{name}"), BarColumn(), TextColumn("{task.fields[done]:.0f}/{task.total:.0f} m"),
+        with Progress(TextColumn(f"[bold]{name}"), BarColumn(), TextColumn("{task.completed:.0f}/{task.total:.0f} m"),
                       TimeElapsedColumn()) as bar:
-            task = bar.add_task(name, total=1.0, done=0.0)
-            result = loop.run(lambda done, total: bar.update(task, completed=done / total, total=total, done=done))
+            task = bar.add_task(name, total=1.0)  # metres once the loop reports them
+            result = loop.run(lambda done, total: bar.update(task, completed=done, total=total))
+            bar.update(task, completed=bar.tasks[0].total)  # an early end (collision, timeout) fills it too
     wall = time.perf_counter() - start
     result.timing["wall"] = wall
     write_results(out, result, dump_config(config))
@@ -84,12 +93,14 @@ def run(args: argparse.Namespace) -> dict:
 
 
 def main(argv: list[str] | None = None) -> None:
-    args = parse_args(argv)
+    interruptible()
     try:
+        args = parse_args(argv)
         run(args)
     except LadfnError as err:
-        print(f"error: {err}", file=sys.stderr)
-        sys.exit(2)
+        fail(str(err))
+    except KeyboardInterrupt:
+        interrupted("the run was stopped; nothing was written and earlier results are as they were")
 
 
 if __name__ == "__main__":

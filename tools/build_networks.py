@@ -19,6 +19,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from ladfn_sumo.errors import fail
+
 ROOT = Path(__file__).resolve().parent.parent
 NETWORKS = ROOT / "networks"
 
@@ -35,7 +37,7 @@ NETCONVERT_OPTIONS = [
 def netconvert() -> str:
     found = shutil.which("netconvert", path=str(Path(sys.executable).parent)) or shutil.which("netconvert")
     if found is None:
-        sys.exit("netconvert not found: install the eclipse-sumo wheel (make setup)")
+        fail("netconvert not found: install the eclipse-sumo wheel (make setup)")
     return found
 
 
@@ -44,12 +46,13 @@ def build(folder: Path) -> Path:
     nodes, edges = folder / f"{name}.nod.xml", folder / f"{name}.edg.xml"
     for source in (nodes, edges):
         if not source.is_file():
-            sys.exit(f"{source}: missing; a network folder needs {name}.nod.xml and {name}.edg.xml")
+            fail(f"{source}: missing; a network folder needs {name}.nod.xml and {name}.edg.xml")
     out = folder / f"{name}.net.xml"
     cmd = [netconvert(), "-n", str(nodes), "-e", str(edges), "-o", str(out), *NETCONVERT_OPTIONS]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
-        sys.exit(f"netconvert failed on {folder}:\n{done.stderr.strip()}")
+        last = [line for line in done.stderr.splitlines() if line.strip()][-1:] or ["no message"]
+        fail(f"netconvert failed on {folder}: {last[0].strip()}; fix the .nod.xml / .edg.xml")
     return out
 
 

@@ -10,9 +10,9 @@ return and mean per-episode reward terms.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
+from ladfn_sumo.errors import fail
 from ladfn_sumo.planning.evaluate import TERMS, evaluate, greedy, keep_lane, ppo_policy, random_policy
 from ladfn_sumo.planning.planner import DEFAULT_MODEL
 from ladfn_sumo.planning.training import load_model
@@ -26,7 +26,7 @@ def main() -> None:
     policies = {}
     for path in [DEFAULT_MODEL, *args.model]:
         if not path.is_file():
-            sys.exit(f"error: {path}: no such model file (train one with python tools/train_planner.py --out ...)")
+            fail(f"{path}: no such model file (train one with python tools/train_planner.py --out ...)")
         model = load_model(path)
         name = "shipped" if path == DEFAULT_MODEL else path.stem
         policies[f"{type(model).__name__} ({name})"] = ppo_policy(model)

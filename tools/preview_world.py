@@ -11,10 +11,9 @@ traffic, then the picture is taken.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
-from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.errors import LadfnError, fail
 from ladfn_sumo.evaluation.preview import write_preview
 
 
@@ -29,7 +28,7 @@ def main() -> None:
     try:
         print(write_preview(args.scenario, args.out, args.time, args.seed, args.lidar_range))
     except LadfnError as err:
-        sys.exit(f"error: {err}")
+        fail(str(err))
 
 
 if __name__ == "__main__":

@@ -31,6 +31,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from ladfn_sumo.errors import fail, interrupted, interruptible  # noqa: E402
 from ladfn_sumo.evaluation import sweep  # noqa: E402
 from ladfn_sumo.evaluation.plots import comparison_figure  # noqa: E402
 
@@ -59,31 +60,38 @@ def parse(argv=None) -> argparse.Namespace:
     if args.jobs is None:
         args.jobs = 2 if args.backend == "local" else 0
     if args.jobs < (1 if args.backend == "local" else 0):
-        parser.error(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
+        fail(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
     if args.address and args.backend != "ray":
-        parser.error("--address is for --backend ray")
+        fail("--address is for --backend ray; add --backend ray or drop --address")
     return args
 
 
 def execute(todo, out: Path, jobs: int, report) -> None:
-    with ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1) as pool:  # a fresh process per run
+    # A fresh process per run (libsumo holds one simulation); SIGTERM unwinds it as Ctrl-C does.
+    pool = ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1, initializer=interruptible)
+    try:
         for future in as_completed([pool.submit(sweep.run_job_safely, job, out) for job in todo]):
             report(future.result())
+    except KeyboardInterrupt:  # the workers of a SIGTERM'd sweep stop too, their staging folders removed
+        for process in list(pool._processes.values()):
+            process.terminate()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None:
     try:
         import ray  # noqa: F401
     except ImportError:
-        sys.exit("error: --backend ray needs Ray: pip install 'ladfn_sumo[ray]'")
+        fail("--backend ray needs Ray: pip install 'ladfn_sumo[ray]'")
     from ladfn_sumo.evaluation import cluster
 
     try:
         outcomes = cluster.execute(todo, out, jobs, address, report)
     except ConnectionError as err:
-        print(f"error: --address {address or os.environ.get('RAY_ADDRESS')}: no Ray cluster there ({err}); "
-              "start one with `ray start --head` or fix the address", file=sys.stderr)
-        sys.exit(2)
+        fail(f"--address {address or os.environ.get('RAY_ADDRESS')}: no Ray cluster there ({err}); "
+             "start one with `ray start --head` or fix the address")
     nodes = sorted({o.node for o in outcomes})
     print(f"{len(outcomes)} runs on {len(nodes)} Ray node{'s' if len(nodes) != 1 else ''}: {', '.join(nodes)}")
 
@@ -91,6 +99,7 @@ def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None
 def main(argv=None) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    interruptible()
     args = parse(argv)
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
     all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share)
@@ -114,9 +123,8 @@ def main(argv=None) -> None:
                 execute(todo, args.out, args.jobs, report)
         except KeyboardInterrupt:
             bar.stop()
-            print(f"interrupted after {len(finished)} of {len(todo)} runs; the finished ones are kept, "
-                  "run the same command again to resume", file=sys.stderr)
-            sys.exit(130)
+            interrupted(f"after {len(finished)} of {len(todo)} runs; the finished ones are kept, "
+                        "run the same command again to resume")
     wall = time.perf_counter() - start
     rows = sweep.collect(all_jobs, args.out)
     args.out.mkdir(parents=True, exist_ok=True)

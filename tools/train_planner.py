@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,6 +28,7 @@ SHIPPED = ROOT / "ladfn_sumo" / "planning" / "models" / "ladfn_ppo"
 
 
 def main() -> None:
+    from ladfn_sumo.errors import fail
     from ladfn_sumo.planning.training import KICKSTART, TrainConfig, train
 
     defaults = TrainConfig()
@@ -43,7 +43,7 @@ def main() -> None:
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args()
     if args.timesteps <= 0 or args.envs <= 0:
-        sys.exit("error: --timesteps and --envs must be positive")
+        fail(f"--timesteps {args.timesteps} / --envs {args.envs}: both must be positive")
     config = TrainConfig(timesteps=args.timesteps, seed=args.seed, envs=args.envs, masked=args.mask,
                          **(KICKSTART if args.kickstart else {}))
     result = train(config, args.out.with_suffix(""), progress_bar=not args.no_progress, tensorboard=args.tensorboard)

@@ -44,3 +44,30 @@ def read_tum(path: Path) -> tuple[np.ndarray, np.ndarray]:
 
 def write_json(path: Path, data: dict) -> None:
     write_atomic(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
+
+
+def check_out(out: Path, overwrite: bool) -> None:
+    """Before any simulation: ``out`` can be written, and holds no finished run unless
+    ``overwrite`` (an OutputError names the folder and the fix)."""
+    from ladfn_sumo.errors import OutputError
+
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"--out {out}: is a file; give a folder")
+    if (out / "metrics.json").is_file() and not overwrite:
+        raise OutputError(f"--out {out}: holds a finished run; pass --overwrite to replace it, or another --out")
+    base = out
+    while not base.exists():
+        base = base.parent
+    if not base.is_dir():
+        raise OutputError(f"--out {out}: {base} is a file, so no folder can be made below it; give another --out")
+    made = [folder for folder in out.parents if not folder.exists()][::-1]
+    try:  # what the run will do at its end: make the folders, stage a folder beside out
+        out.parent.mkdir(parents=True, exist_ok=True)
+        Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.")).rmdir()
+    except OSError as err:
+        raise OutputError(f"--out {out}: cannot be written ({err.strerror}); give a writable folder") from None
+    finally:
+        for folder in reversed(made):  # leave the disk as it was until the run has results
+            if folder.is_dir():
+                folder.rmdir()

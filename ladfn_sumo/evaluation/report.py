@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import tempfile
 from pathlib import Path
 
@@ -62,9 +63,16 @@ def write_files(out: Path, files: dict[str, bytes]) -> Path:
 
 
 def _commit(stage: Path, out: Path, names) -> None:
-    out.mkdir(exist_ok=True)
-    for name in names:  # metrics.json last: its presence means the folder is complete
-        os.replace(stage / name, out / name)
+    """Move the staged files into ``out``, with Ctrl-C and SIGTERM held back until all are
+    there: an interrupted run leaves either the earlier folder or the new one, never a mix."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        out.mkdir(exist_ok=True)
+        for name in names:  # metrics.json last: its presence means the folder is complete
+            os.replace(stage / name, out / name)
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
 
 
 def trajectory_plot(path: Path, result) -> None:

@@ -4,8 +4,10 @@ determinism, collisions reported, bad input refused in one sentence."""
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -94,6 +96,49 @@ def test_bad_input_stops_with_one_clear_line_and_keeps_earlier_results(short_sce
     assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
 
 
+def test_an_unwritable_out_is_refused_before_anything_is_simulated(short_scene, tmp_path):
+    (tmp_path / "a_file").write_text("")
+    before = sorted(tmp_path.rglob("*"))
+    for out, expected in [("/proc/ladfn/results", "cannot be written"), (tmp_path / "a_file" / "sub", "is a file"),
+                          (tmp_path / "a_file", "is a file")]:
+        start = time.perf_counter()
+        done = _cli(short_scene, "--out", out, "--quiet")
+        assert time.perf_counter() - start < 5.0, "refused only after simulating"
+        assert done.returncode == 2 and expected in done.stderr and str(out) in done.stderr, done.stderr
+        assert done.stderr.strip().count("\n") == 0
+    assert sorted(tmp_path.rglob("*")) == before, "nothing made on disk"
+
+
+def test_a_finished_result_is_refused_without_overwrite(short_scene, tmp_path):
+    out = tmp_path / "kept"
+    out.mkdir()
+    (out / "metrics.json").write_text('{"earlier": true}')
+    done = _cli(short_scene, "--out", out, "--quiet")
+    assert done.returncode == 2 and "--overwrite" in done.stderr and done.stderr.strip().count("\n") == 0
+    assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupted_run_exits_130_in_one_line_and_leaves_the_earlier_result(tmp_path, signum):
+    straight_network(tmp_path, length=420.0)
+    routes(tmp_path, "", run_length=350.0)  # about 45 s to drive: still running when interrupted
+    scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")
+    out = tmp_path / "results" / "kept"
+    out.mkdir(parents=True)
+    (out / "metrics.json").write_text('{"earlier": true}')
+    run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--out", str(out), "--overwrite",
+                            "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+    time.sleep(8.0)  # imports, world, SUMO and the first ticks
+    assert run.poll() is None, run.communicate()
+    run.send_signal(signum)
+    _, stderr = run.communicate(timeout=60)
+    assert run.returncode == 130, stderr
+    assert stderr.strip().startswith("interrupted:") and stderr.strip().count("\n") == 0, stderr
+    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["kept"], "a staging folder was left"
+    assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]
+    assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+
+
 def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("lidar:\n  rnage: 50\n")
@@ -113,3 +158,16 @@ def test_the_shipped_planner_drives_the_traffic_scenes_to_the_goal(tmp_path, sce
     scene 2), so the shipped model is held to the three scenes with traffic, whole runs."""
     m = _run(ROOT / "scenarios" / f"{scene}.sumocfg", tmp_path / scene, "--method", "ladfn")
     assert m["end_reason"] == "goal" and not m["collision"]
+
+
+@pytest.mark.parametrize("tool, args, expected", [
+    ("train_planner.py", ["--timesteps", "0"], "--timesteps 0"),
+    ("eval_planner.py", ["--model", "no_such_model.zip"], "no_such_model.zip: no such model file"),
+    ("preview_world.py", ["no_such.sumocfg"], "no_such.sumocfg"),
+    ("reproduce_paper.py", ["--jobs", "0"], "--jobs 0"),
+    ("reproduce_paper.py", ["--address", "10.0.0.1:6379"], "--address is for --backend ray"),
+])
+def test_every_tool_refuses_bad_input_with_one_line_and_exit_2(tool, args, expected):
+    done = subprocess.run([sys.executable, str(ROOT / "tools" / tool), *args], capture_output=True, text=True, cwd=ROOT)
+    assert done.returncode == 2 and expected in done.stderr, done.stderr
+    assert done.stderr.strip().count("\n") == 0 and "Traceback" not in done.stderr
