@@ -88,7 +88,8 @@ def run(args: argparse.Namespace) -> dict:
     print(f"{out}: {m['end_reason']} after {m['distance_m']:.0f} m in {m['duration_s']:.1f} s simulated "
           f"({m['duration_s'] / wall:.2f}x real time)")
     print(f"  average drift {m['avg_drift_m']:.3f} m, final drift {m['final_drift_m']:.3f} m, "
-          f"final yaw offset {m['yaw_offset_deg']:.2f} deg, APE RMSE {m['ape_rmse_m']:.3f} m")
+          f"final yaw offset {m['yaw_offset_deg']:.2f} deg, APE RMSE {m['ape_rmse_m']:.3f} m "
+          f"({m['ape_xy_rmse_m']:.3f} m in xy)")
     return m
 
 

@@ -21,6 +21,7 @@ class DriftMetrics:
     final_drift_m: float  # xy translation error at the last pose
     yaw_offset_deg: float  # |yaw_est - yaw_gt| at the last pose, wrapped
     ape_rmse_m: float  # RMSE of the 3-D translation error (evo's APE, translation part)
+    ape_xy_rmse_m: float  # the same in the ground plane (evo_ape ... --project_to_plane xy): no height error
     distance_m: float  # length of the ground-truth path
 
     def as_dict(self) -> dict[str, float]:
@@ -49,5 +50,6 @@ def drift_metrics(gt: np.ndarray, est: np.ndarray) -> DriftMetrics:
         final_drift_m=float(drift[-1]),
         yaw_offset_deg=abs(math.degrees(yaw)),
         ape_rmse_m=float(np.sqrt(np.mean(error3**2))),
+        ape_xy_rmse_m=float(np.sqrt(np.mean(drift**2))),
         distance_m=float(path_length(gt)[-1]),
     )

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 from evo.core import metrics as evo_metrics
+from evo.core.trajectory import Plane
 from evo.tools import file_interface
 
 from ladfn_sumo.evaluation.metrics import drift_metrics, path_length
@@ -60,6 +61,12 @@ def test_ape_rmse_equals_evo(tmp_path):
     ape.process_data((ref, traj))
     evo_rmse = ape.get_statistic(evo_metrics.StatisticsType.rmse)
     assert drift_metrics(gt, est).ape_rmse_m == pytest.approx(evo_rmse, rel=1e-9)
+    for path in (ref, traj):  # what evo_ape tum gt.tum est.tum --project_to_plane xy does
+        path.project(Plane.XY)
+    ape.process_data((ref, traj))
+    evo_xy = ape.get_statistic(evo_metrics.StatisticsType.rmse)
+    assert drift_metrics(gt, est).ape_xy_rmse_m == pytest.approx(evo_xy, rel=1e-9)
+    assert evo_xy < evo_rmse  # the estimate's height noise is gone
     _, back = read_tum(tmp_path / "est.tum")
     np.testing.assert_allclose(back, est, atol=1e-8)
 
