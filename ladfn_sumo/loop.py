@@ -3,8 +3,8 @@ bicycle -> SUMO, one 0.1 s tick at a time.
 
 The controllers see only the *estimated* pose (the odometry's, mapped into the world
 through the known start pose); the bicycle moves the true ego in SUMO. Collisions (true
-ego box against the traffic boxes) and road departure (true centre beyond a road edge)
-are judged on the truth. The ego starts from rest, as a LIDAR odometry must.
+ego box against the traffic boxes, and against the footprints of buildings, tree trunks
+and poles) and road departure (true centre beyond a road edge) are judged on the truth. The ego starts from rest, as a LIDAR odometry must.
 
 Methods: ``stanley`` (Vanilla Stanley: its start lane's centre at the speed of the
 traffic within ``traffic_radius``, the cruise speed when none) and ``ladfn`` (the PPO
@@ -19,6 +19,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
 from shapely.geometry import Polygon
 
 from ladfn_sumo.config import RunConfig
@@ -96,7 +97,9 @@ class ClosedLoop:
         y_c, next_plan, target_speed = 0.0, 0.0, self.scenario.cruise_speed
         record = _Recorder()
         timing = sim.timing
-        end_reason, teleported, t = "timeout", set(), 0.0
+        end_reason, teleported, t, hit = "timeout", set(), 0.0, None
+        obstacles = sim.static.layout.obstacles
+        solid = shapely.STRtree([o.footprint for o in obstacles])  # once: the static world does not move
         traffic: tuple[VehicleBox, ...] = ()  # as the last tick left it
         while True:
             clock = time.perf_counter()
@@ -139,8 +142,16 @@ class ClosedLoop:
             if tick.events.ego_removed:
                 end_reason = "sumo: ego removed"
                 break
-            if _collides((true.x, true.y, true.yaw), box, tick.traffic):
-                end_reason = "collision"
+            mine = _footprint(true.x, true.y, true.yaw, box.length, box.width)
+            hit = next((v.id for v in tick.traffic if mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width))),
+                       None)
+            if hit is not None:
+                end_reason, hit = "collision", f"vehicle {hit}"
+                break
+            struck = solid.query(mine, predicate="intersects")
+            if len(struck):
+                first = obstacles[int(np.min(struck))]
+                end_reason, hit = "collision_static", f"{first.label} {first.id}"
                 break
             section = frame.section(s_true)
             if not section.edge_right <= y_true <= section.edge_left:
@@ -151,7 +162,7 @@ class ClosedLoop:
                 break
             if t >= timeout:
                 break
-        return record.result(self, end_reason, sorted(teleported), dict(timing), t)
+        return record.result(self, end_reason, hit, sorted(teleported), dict(timing), t)
 
     def _goal(self, s0: float) -> float:
         frame, margin = self.sim.frame, self.config.run.goal_margin
@@ -204,11 +215,6 @@ def _footprint(x: float, y: float, yaw: float, length: float, width: float) -> P
     return Polygon([(x + c * a - s * b, y + s * a + c * b) for a, b in corners])
 
 
-def _collides(pose, ego: VehicleBox, traffic) -> bool:
-    mine = _footprint(*pose, ego.length, ego.width)
-    return any(mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width)) for v in traffic)
-
-
 class _Recorder:
     def __init__(self) -> None:
         self.times, self.gt, self.est, self.gt_xy, self.est_xy = [], [], [], [], []
@@ -251,13 +257,16 @@ class _Recorder:
         new = np.sort(keys[fresh])
         self._mapped = np.insert(self._mapped, np.searchsorted(self._mapped, new), new)
 
-    def result(self, loop: ClosedLoop, end_reason: str, teleported: list[str], timing: dict, duration: float) -> RunResult:
+    def result(self, loop: ClosedLoop, end_reason: str, hit: str | None, teleported: list[str], timing: dict,
+               duration: float) -> RunResult:
         cfg = loop.config
         gt, est = np.asarray(self.gt), np.asarray(self.est)
         metrics = drift_metrics(gt, est).as_dict()
         metrics.update({
-            "collision": end_reason == "collision",
+            "collision": end_reason in ("collision", "collision_static"),
             "end_reason": end_reason,
+            "collided_with": hit,  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
+            "world_overlaps": len(loop.sim.static.layout.overlaps),  # shapes drawn onto the road (world.overlaps)
             "method": cfg.run.method,
             "filter": cfg.run.filter,
             "odometry": cfg.odometry.backend,

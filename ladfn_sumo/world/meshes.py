@@ -34,7 +34,9 @@ def tree(x: float, y: float, ground: float, rng: np.random.Generator) -> trimesh
     bumps = rng.uniform(0.75, 1.2, size=len(crown.vertices))[:, None]
     crown.vertices = crown.vertices * bumps * stretch * radius
     crown.apply_translation((x, y, ground + trunk_h + 0.8 * radius * stretch[2]))
-    return trimesh.util.concatenate([trunk, crown])
+    mesh = trimesh.util.concatenate([trunk, crown])
+    mesh.metadata["trunk_radius"] = trunk_r  # [m] what a car would hit
+    return mesh
 
 
 def pole(x: float, y: float, ground: float, towards: float, rng: np.random.Generator) -> trimesh.Trimesh:

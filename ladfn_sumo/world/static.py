@@ -22,10 +22,18 @@
 
 - A network without any of these gets a seeded procedural dressing (``dressing.py``)
   so any SUMO road runs.
+
+Data checks: a polygon or POI that overlaps the drivable road (lanes and junctions) is
+reported, one line each (file, id, overlap area), and counted in the layout; by
+``overlaps`` it is clipped back to the road's edge (``clip``, the default: a POI on the
+road is dropped), refused (``refuse``: the run stops before SUMO starts) or kept as drawn
+(``keep``). Every solid part's footprint (building, tree trunk, pole) is an ``Obstacle``
+of the layout, for the loop's static collision test.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 import zlib
 from dataclasses import dataclass, field
@@ -45,6 +53,9 @@ from ladfn_sumo.simulation.scenario import parse_xml
 from ladfn_sumo.world import meshes
 from ladfn_sumo.world.labels import Label
 
+log = logging.getLogger(__name__)
+MIN_OVERLAP = 0.01  # [m^2] smaller overlaps of a polygon with the road are drawing noise
+
 
 class WorldConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -62,6 +73,7 @@ class WorldConfig(BaseModel):
     tree_spacing: float = Field(7.0, gt=0.5)  # [m] in vegetation polygons
     default_building_height: float = Field(12.0, gt=0.0)  # [m] when a polygon has none
     dressing: Literal["auto", "always", "never"] = "auto"
+    overlaps: Literal["clip", "refuse", "keep"] = "clip"  # shapes drawn onto the drivable road
 
 
 @dataclass(frozen=True)
@@ -72,6 +84,27 @@ class Shape:
     type: str
     points: np.ndarray  # (n, 2)
     params: dict[str, str]
+    source: Path | None = None  # the additional file it came from
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """The 2-D footprint of a solid static part, what a car cannot drive through."""
+
+    label: str  # building, tree, pole
+    id: str  # the polygon's or POI's id; dressing:<n> for procedural parts
+    footprint: Polygon
+
+
+@dataclass(frozen=True)
+class Overlap:
+    """A shape of the additional files drawn onto the drivable road."""
+
+    source: str
+    id: str
+    type: str
+    area: float  # [m^2]; a POI's footprint
+    action: str  # clipped, dropped, kept
 
 
 @dataclass
@@ -84,6 +117,8 @@ class Layout:
     vegetation: list[Polygon] = field(default_factory=list)
     trees: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, crown radius
     poles: list[tuple[float, float]] = field(default_factory=list)
+    obstacles: list[Obstacle] = field(default_factory=list)
+    overlaps: list[Overlap] = field(default_factory=list)
 
     def structure_area(self) -> shapely.Geometry:
         """Where the feature-rich structure stands (buildings, trees, poles)."""
@@ -202,7 +237,7 @@ def read_shapes(path: Path) -> list[Shape]:
                 points = [(float(element.get("x")), float(element.get("y")))]
         except (TypeError, ValueError):
             raise ScenarioError(path, f"{element.tag} {element.get('id')!r} has an unreadable position or shape") from None
-        shapes.append(Shape(element.get("id", ""), element.get("type", "").lower(), np.array(points), params))
+        shapes.append(Shape(element.get("id", ""), element.get("type", "").lower(), np.array(points), params, path))
     return shapes
 
 
@@ -211,32 +246,63 @@ POLE_WORDS = ("pole", "lamp", "light", "sign")
 
 
 def _place_shapes(builder: SceneBuilder, layout: Layout, shapes: list[Shape], config: WorldConfig) -> int:
-    """Meshes for every recognised shape; returns how many were placed."""
+    """Meshes for every recognised shape (checked against the road first); returns how many were placed."""
     placed = 0
     base = config.ground_height - 0.3  # sink objects a little: no gap under them
     for shape in shapes:
         rng = np.random.default_rng([config.seed, zlib.crc32(shape.id.encode())])
         if len(shape.points) == 1:
             x, y = shape.points[0]
-            if "tree" in shape.type:
-                add_tree(builder, layout, x, y, base, rng)
-            elif any(word in shape.type for word in POLE_WORDS):
-                add_pole(builder, layout, x, y, base, _towards_road(layout.road, x, y), rng)
-            else:
+            kind = "tree" if "tree" in shape.type else "pole" if any(w in shape.type for w in POLE_WORDS) else None
+            if kind is None:
                 continue
+            radius = 0.3 if kind == "tree" else 0.09  # the thickest trunk, a mast
+            if _on_road(layout, shape, Point(x, y).buffer(radius), config) is None:
+                continue
+            if kind == "tree":
+                add_tree(builder, layout, x, y, base, rng, shape.id)
+            else:
+                add_pole(builder, layout, x, y, base, _towards_road(layout.road, x, y), rng, shape.id)
         elif len(shape.points) >= 3:
             polygon = Polygon(shape.points).buffer(0)
-            if polygon.is_empty:
+            building = shape.type.startswith("building")
+            if polygon.is_empty or not (building or any(word in shape.type for word in VEGETATION_WORDS)):
                 continue
-            if shape.type.startswith("building"):
+            polygon = _on_road(layout, shape, polygon, config)
+            if polygon is None or polygon.is_empty:
+                continue
+            if building:
                 height = building_height(shape, config.default_building_height) + 0.3
-                add_building(builder, layout, polygon, height, base, config.facade_detail, rng)
-            elif any(word in shape.type for word in VEGETATION_WORDS):
-                fill_with_trees(builder, layout, polygon, config.tree_spacing, base, rng)
+                add_building(builder, layout, polygon, height, base, config.facade_detail, rng, shape.id)
             else:
-                continue
+                fill_with_trees(builder, layout, polygon, config.tree_spacing, base, rng, shape.id)
+        else:
+            continue
         placed += 1
     return placed
+
+
+def _on_road(layout: Layout, shape: Shape, footprint, config: WorldConfig):
+    """The shape's footprint as the data check leaves it: unchanged when clear of the road
+    (or kept), the part off the road when clipped, None when dropped; refused: a ScenarioError."""
+    area = footprint.intersection(layout.road).area
+    if area < MIN_OVERLAP:
+        return footprint
+    poi = len(shape.points) == 1
+    source = str(shape.source or "additional file")
+    what = f"{'POI' if poi else 'polygon'} {shape.id!r} ({shape.type})"
+    if config.overlaps == "refuse":
+        raise ScenarioError(source, f"{what} overlaps the drivable road by {area:.1f} m^2; move it off the road, "
+                                    "or set world.overlaps: clip")
+    action = "kept" if config.overlaps == "keep" else "dropped" if poi else "clipped"
+    layout.overlaps.append(Overlap(source, shape.id, shape.type, float(area), action))
+    log.warning(f"warning: {source}: {what} overlaps the drivable road by {area:.1f} m^2; "
+                f"{'kept as drawn' if action == 'kept' else 'dropped' if poi else 'clipped to the road edge'}")
+    if action == "kept":
+        return footprint
+    if poi:
+        return None
+    return footprint.difference(layout.road)
 
 
 def building_height(shape: Shape, default: float) -> float:
@@ -252,33 +318,37 @@ def building_height(shape: Shape, default: float) -> float:
     return default
 
 
-def add_building(builder, layout, polygon: Polygon, height: float, base: float, detail: bool, rng) -> None:
+def add_building(builder, layout, polygon: Polygon, height: float, base: float, detail: bool, rng, ident: str = "") -> None:
     for part in getattr(polygon, "geoms", [polygon]):
         builder.add(meshes.building(part, height, base, rng, detail), Label.BUILDING)
         layout.buildings.append(part)
+        layout.obstacles.append(Obstacle("building", ident or f"dressing:{len(layout.obstacles)}", part))
 
 
-def add_tree(builder, layout, x: float, y: float, base: float, rng) -> None:
+def add_tree(builder, layout, x: float, y: float, base: float, rng, ident: str = "") -> None:
     mesh = meshes.tree(x, y, base, rng)
     builder.add(mesh, Label.VEGETATION)
     layout.trees.append((x, y, 0.5 * float(np.ptp(mesh.vertices[:, 0]))))
+    trunk = Point(x, y).buffer(mesh.metadata["trunk_radius"], 8)
+    layout.obstacles.append(Obstacle("tree", ident or f"dressing:{len(layout.obstacles)}", trunk))
 
 
-def add_pole(builder, layout, x: float, y: float, base: float, towards: float, rng) -> None:
+def add_pole(builder, layout, x: float, y: float, base: float, towards: float, rng, ident: str = "") -> None:
     builder.add(meshes.pole(x, y, base, towards, rng), Label.POLE)
     layout.poles.append((x, y))
+    layout.obstacles.append(Obstacle("pole", ident or f"dressing:{len(layout.obstacles)}", Point(x, y).buffer(0.09, 8)))
 
 
-def fill_with_trees(builder, layout, polygon: Polygon, spacing: float, base: float, rng) -> None:
+def fill_with_trees(builder, layout, polygon: Polygon, spacing: float, base: float, rng, ident: str = "") -> None:
     """Trees on a jittered grid inside a vegetation polygon."""
-    layout.vegetation.append(polygon)
+    layout.vegetation.extend(getattr(polygon, "geoms", [polygon]))
     xmin, ymin, xmax, ymax = polygon.bounds
     gx, gy = np.meshgrid(np.arange(xmin, xmax, spacing), np.arange(ymin, ymax, spacing))
     x = gx.ravel() + rng.uniform(0, spacing, gx.size)
     y = gy.ravel() + rng.uniform(0, spacing, gy.size)
-    for px, py in zip(x, y):
+    for k, (px, py) in enumerate(zip(x, y)):
         if polygon.contains(Point(px, py)):
-            add_tree(builder, layout, px, py, base, rng)
+            add_tree(builder, layout, px, py, base, rng, f"{ident}:{k}" if ident else "")
 
 
 def _towards_road(road: shapely.Geometry, x: float, y: float) -> float:

@@ -171,3 +171,30 @@ def test_every_tool_refuses_bad_input_with_one_line_and_exit_2(tool, args, expec
     done = subprocess.run([sys.executable, str(ROOT / "tools" / tool), *args], capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 2 and expected in done.stderr, done.stderr
     assert done.stderr.strip().count("\n") == 0 and "Traceback" not in done.stderr
+
+
+def _walled_scene(tmp_path, shape):
+    straight_network(tmp_path, length=140.0)
+    routes(tmp_path, "", run_length=60.0)
+    (tmp_path / "w.poly.xml").write_text(
+        f'<additional><poly id="wall" type="building" shape="{shape}"><param key="height" value="8"/></poly></additional>')
+    return write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", "w.poly.xml")
+
+
+def test_driving_into_a_building_ends_the_run_with_a_static_collision(tmp_path):
+    """A building drawn across the ego's lane (kept as drawn): the run ends where the true box meets it."""
+    scene = _walled_scene(tmp_path, "55,-1.5 65,-1.5 65,1.5 55,1.5")
+    (tmp_path / "keep.yaml").write_text("world: {overlaps: keep}\n")
+    m = _run(scene, tmp_path / "out", "--method", "stanley", "--config", str(tmp_path / "keep.yaml"))
+    assert m["end_reason"] == "collision_static" and m["collision"] is True
+    assert m["collided_with"] == "building wall" and m["world_overlaps"] == 1
+    assert 32.0 < m["distance_m"] < 38.0  # the front from x = 20 (SUMO's departPos) to the wall at 55
+
+
+def test_a_building_drawn_onto_the_road_is_clipped_with_a_warning_and_the_run_goes_on(tmp_path, caplog):
+    scene = _walled_scene(tmp_path, "40,3 70,3 70,12 40,12")  # 2.25 m over the left lane's edge
+    with caplog.at_level("WARNING"):
+        m = _run(scene, tmp_path / "out", "--method", "stanley")
+    assert m["end_reason"] == "goal" and m["world_overlaps"] == 1 and m["collided_with"] is None
+    assert any("polygon 'wall' (building) overlaps the drivable road by 67.5 m^2; clipped" in r.getMessage()
+               for r in caplog.records)

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+import shapely
 import trimesh
 
 from ladfn_sumo.simulation.network import load_network
@@ -108,3 +109,60 @@ def test_world_geometry_depends_on_the_world_seed_only():
     c = build_static_scene(network, scenario.additional_files, WorldConfig(seed=1))
     np.testing.assert_array_equal(a.vertices, b.vertices)
     assert not np.array_equal(a.vertices, c.vertices)
+
+
+def _road_with_shapes(tmp_path):
+    """A 3-lane road (y in [-5.25, 5.25]) and shapes drawn onto it: a building over the
+    right edge (1.25 m x 20 m on the road), a tree and a lamp on the lanes, one building clear."""
+    from conftest import straight_network
+
+    straight_network(tmp_path, length=120.0)
+    poly = tmp_path / "p.poly.xml"
+    poly.write_text(
+        '<additional>'
+        '<poly id="over" type="building" shape="30,-4 50,-4 50,-12 30,-12"><param key="height" value="9"/></poly>'
+        '<poly id="clear" type="building" shape="60,-7 80,-7 80,-15 60,-15"/>'
+        '<poi id="t_on_road" type="natural.tree" x="60" y="-4.6"/>'
+        '<poi id="lamp_mid" type="highway.street_lamp" x="70" y="0"/>'
+        '</additional>')
+    return load_network(tmp_path / "n.net.xml"), (poly,)
+
+
+def test_shapes_on_the_road_are_reported_and_clipped_by_default(tmp_path, caplog):
+    network, additional = _road_with_shapes(tmp_path)
+    with caplog.at_level("WARNING"):
+        layout = build_static_scene(network, additional, WorldConfig()).layout
+    found = {o.id: o for o in layout.overlaps}
+    assert set(found) == {"over", "t_on_road", "lamp_mid"}
+    assert found["over"].area == pytest.approx(25.0, rel=1e-3) and found["over"].action == "clipped"
+    assert found["t_on_road"].action == found["lamp_mid"].action == "dropped"
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(lines) == 3 and any("'over'" in line and "25.0 m^2" in line and "p.poly.xml" in line for line in lines)
+    solid = {o.id: o for o in layout.obstacles}
+    assert set(solid) == {"over", "clear"}  # the POIs on the lanes are gone
+    assert solid["over"].footprint.intersection(layout.road).area < 1e-6  # clipped back to the road's edge
+    assert solid["over"].footprint.area == pytest.approx(8 * 20 - 25.0, rel=1e-3)
+
+
+def test_shapes_on_the_road_can_be_refused_or_kept(tmp_path):
+    from ladfn_sumo.errors import ScenarioError
+
+    network, additional = _road_with_shapes(tmp_path)
+    with pytest.raises(ScenarioError, match=r"p\.poly\.xml: polygon 'over' \(building\) overlaps the drivable road by 25\.0"):
+        build_static_scene(network, additional, WorldConfig(overlaps="refuse"))
+    layout = build_static_scene(network, additional, WorldConfig(overlaps="keep")).layout
+    assert {o.action for o in layout.overlaps} == {"kept"}
+    solid = {o.id: o for o in layout.obstacles}
+    assert solid["over"].footprint.intersection(layout.road).area == pytest.approx(25.0, rel=1e-3)
+    assert solid["lamp_mid"].footprint.contains(shapely.Point(70, 0))
+
+
+def test_every_solid_part_of_a_shipped_scene_has_a_footprint():
+    scenario = load_scenario(SCENE3)
+    layout = build_static_scene(load_network(scenario.net_file), scenario.additional_files, WorldConfig()).layout
+    labels = [o.label for o in layout.obstacles]
+    assert labels.count("building") == len(layout.buildings) and labels.count("pole") == len(layout.poles)
+    assert labels.count("tree") == len(layout.trees)
+    trunks = [o.footprint for o in layout.obstacles if o.label == "tree"]
+    assert trunks and all(0.11 < math.sqrt(t.area / math.pi) < 0.3 for t in trunks)  # the meshes' 0.12-0.3 m trunks
+    assert not layout.overlaps
