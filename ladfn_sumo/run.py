@@ -6,6 +6,24 @@ examples:
   python -m ladfn_sumo.run scenarios/scene2.sumocfg --lidar-range 55 --odometry kiss --seed 2
   python -m ladfn_sumo.run my_road.sumocfg --config my_settings.yaml
 
+methods:
+  stanley  Vanilla Stanley: the start lane's centre at the speed of the traffic within
+           20 m (the cruise speed when none is near); perception-unaware.
+  ladfn    the shipped PPO planner (paper §IV-B): waypoints towards feature-rich
+           structure and away from traffic, through a cubic spline, tracked by Stanley.
+  --filter "+F": vehicle points dropped before odometry and features (they still occlude).
+  Both drive on the odometry's estimate; collisions and road departure are judged on the truth.
+
+the seed (--seed) controls SUMO's randomness (its --seed: drivers' imperfection, departures)
+and the LIDAR's noise, dropout and azimuth phase. The world's geometry has its own seed
+(world.seed in --config) and the planner is deterministic, so one seed is one run, exactly.
+
+scenario parameters (<param key=... value=...> on the ego's <vehicle> in the routes):
+  ladfn.ego         true on exactly one vehicle: the one the loop drives
+  ladfn.run_length  metres to drive along the route to the goal
+                    (default: the route's length from the start less run.goal_margin, 40 m)
+  ladfn.speed       cruise speed when no traffic is near [m/s] (default 8)
+
 The folder holds config.yaml (effective config), gt.tum and est.tum (evo reads them:
 evo_ape tum gt.tum est.tum), metrics.json, trajectory.png, drift.png, map.ply (the
 accumulated point cloud, placed with the estimated poses) and timing.json.
@@ -27,8 +45,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--method", choices=["stanley", "ladfn"], default=None, help="default: ladfn")
     parser.add_argument("--filter", action="store_true", default=None, help='drop vehicle points ("+F")')
     parser.add_argument("--lidar-range", type=float, default=None, metavar="M", help="default: 45 m")
-    parser.add_argument("--odometry", choices=["kiss", "loam"], default=None, help="default: loam")
-    parser.add_argument("--seed", type=int, default=None, help="default: 0")
+    parser.add_argument("--odometry", choices=["kiss", "loam"], default=None,
+                        help="loam: the LOAM-style estimator (default); kiss: KISS-ICP, for comparison")
+    parser.add_argument("--seed", type=int, default=None, help="SUMO's and the LIDAR's randomness (default: 0)")
     parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml", help="settings that differ from the defaults")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="default: results/<scene>_<method>[_f]")
     parser.add_argument("--overwrite", action="store_true", help="replace a finished run already in --out")

@@ -78,7 +78,7 @@ def _commit(stage: Path, out: Path, names) -> None:
 def trajectory_plot(path: Path, result) -> None:
     """Estimated vs true ego path over the world's top view; feature-rich structure in
     green (as the paper's Fig. 6), traffic tracks in orange."""
-    fig, ax = plt.subplots(figsize=(12, 5.5))
+    fig, ax = plt.subplots(figsize=(12, 5.5), layout="constrained")
     layout = result.layout
     draw_layout(ax, layout, structure_colour="#8fd18b")
     for area in layout.vegetation:
@@ -98,10 +98,9 @@ def trajectory_plot(path: Path, result) -> None:
                  f"{m['lidar_range_m']:g} m LIDAR, seed {m['seed']}: avg drift {m['avg_drift_m']:.2f} m, "
                  f"final {m['final_drift_m']:.2f} m, yaw {m['yaw_offset_deg']:.2f}°, end: {m['end_reason']}")
     ax.plot([], [], color="#ff9f1c", label="traffic")
-    ax.legend(loc="upper right", fontsize=8)
+    fig.legend(loc="outside lower center", ncol=3, fontsize=8)  # below the axes: never over the path
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 

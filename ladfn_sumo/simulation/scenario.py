@@ -6,6 +6,8 @@ Recognised ego parameters:
 =====================  ==========================================================
 ``ladfn.ego``          ``true`` marks the one vehicle whose motion we control
 ``ladfn.run_length``   distance to drive along the route before the goal [m]
+                       (default: the route's length from the start less
+                       ``run.goal_margin``, 40 m)
 ``ladfn.speed``        cruise speed when no traffic is near [m/s] (default 8)
 =====================  ==========================================================
 

@@ -149,6 +149,9 @@ def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
 def test_help_has_examples():
     done = _cli("--help")
     assert done.returncode == 0 and "examples:" in done.stdout and "--lidar-range" in done.stdout
+    for said in ("Vanilla Stanley", "PPO planner", "the seed (--seed) controls", "ladfn.run_length", "run.goal_margin",
+                 "ladfn.speed", "KISS", "--overwrite"):
+        assert said in done.stdout, said
 
 
 @pytest.mark.parametrize("scene", ["scene2", "scene3", "scene5"])
