@@ -60,7 +60,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("names", nargs="*", help="network folders under networks/ (default: all)")
     args = parser.parse_args()
-    folders = [NETWORKS / n for n in args.names] or sorted(p for p in NETWORKS.iterdir() if p.is_dir())
+    folders = [NETWORKS / n for n in args.names] or sorted(  # imported networks (no .nod.xml) are left as they are
+        p for p in NETWORKS.iterdir() if p.is_dir() and (p / f"{p.name}.nod.xml").is_file())
     for folder in folders:
         print(f"{build(folder).relative_to(ROOT)}")
 

@@ -250,36 +250,51 @@ def _place_shapes(builder: SceneBuilder, layout: Layout, shapes: list[Shape], co
     placed = 0
     base = config.ground_height - 0.3  # sink objects a little: no gap under them
     for shape in shapes:
+        kind, footprint = recognise(shape)
+        if kind is None:
+            continue
+        footprint = _on_road(layout, shape, footprint, config)
+        if footprint is None or footprint.is_empty:
+            continue
         rng = np.random.default_rng([config.seed, zlib.crc32(shape.id.encode())])
-        if len(shape.points) == 1:
+        if kind in ("tree", "pole"):
             x, y = shape.points[0]
-            kind = "tree" if "tree" in shape.type else "pole" if any(w in shape.type for w in POLE_WORDS) else None
-            if kind is None:
-                continue
-            radius = 0.3 if kind == "tree" else 0.09  # the thickest trunk, a mast
-            if _on_road(layout, shape, Point(x, y).buffer(radius), config) is None:
-                continue
             if kind == "tree":
                 add_tree(builder, layout, x, y, base, rng, shape.id)
             else:
                 add_pole(builder, layout, x, y, base, _towards_road(layout.road, x, y), rng, shape.id)
-        elif len(shape.points) >= 3:
-            polygon = Polygon(shape.points).buffer(0)
-            building = shape.type.startswith("building")
-            if polygon.is_empty or not (building or any(word in shape.type for word in VEGETATION_WORDS)):
-                continue
-            polygon = _on_road(layout, shape, polygon, config)
-            if polygon is None or polygon.is_empty:
-                continue
-            if building:
-                height = building_height(shape, config.default_building_height) + 0.3
-                add_building(builder, layout, polygon, height, base, config.facade_detail, rng, shape.id)
-            else:
-                fill_with_trees(builder, layout, polygon, config.tree_spacing, base, rng, shape.id)
+        elif kind == "building":
+            height = building_height(shape, config.default_building_height) + 0.3
+            add_building(builder, layout, footprint, height, base, config.facade_detail, rng, shape.id)
         else:
-            continue
+            fill_with_trees(builder, layout, footprint, config.tree_spacing, base, rng, shape.id)
         placed += 1
     return placed
+
+
+def recognise(shape: Shape) -> tuple[str | None, shapely.Geometry | None]:
+    """What the world makes of a shape (building, vegetation, tree, pole or None) and its footprint."""
+    if len(shape.points) == 1:
+        kind = "tree" if "tree" in shape.type else "pole" if any(w in shape.type for w in POLE_WORDS) else None
+        radius = 0.3 if kind == "tree" else 0.09  # the thickest trunk, a mast
+        return (kind, Point(*shape.points[0]).buffer(radius)) if kind else (None, None)
+    if len(shape.points) >= 3:
+        kind = ("building" if shape.type.startswith("building") else
+                "vegetation" if any(word in shape.type for word in VEGETATION_WORDS) else None)
+        polygon = Polygon(shape.points).buffer(0)
+        return (kind, polygon) if kind and not polygon.is_empty else (None, None)
+    return None, None
+
+
+def check_overlaps(network: RoadNetwork, additional: tuple[Path, ...], config: WorldConfig) -> list[Overlap]:
+    """The data check alone (no meshes): the shapes the world would clip, refuse or keep, each reported."""
+    road, sidewalk = paved_areas(network, config)
+    layout = Layout(road=road, sidewalk=sidewalk)
+    for shape in (shape for path in additional for shape in read_shapes(path)):
+        kind, footprint = recognise(shape)
+        if kind is not None:
+            _on_road(layout, shape, footprint, config)
+    return layout.overlaps
 
 
 def _on_road(layout: Layout, shape: Shape, footprint, config: WorldConfig):

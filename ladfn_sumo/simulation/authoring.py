@@ -1,0 +1,188 @@
+"""Writing a scenario for any SUMO network: the ego's route, its start, and traffic.
+
+The ego's route is sumolib's shortest path between two edges, or the straightest way on
+from a start edge for a given length (at each junction the outgoing edge that turns
+least). Traffic comes from short specs relative to the ego — ``TYPE:LANE:GAP:SPEED``,
+e.g. ``van:left:+6:8`` (a van one lane left of the ego, its front 6 m ahead of the
+ego's, at most 8 m/s) — or is drawn at random from a seed. Every vehicle drives the
+ego's route, starts from rest with it (a LIDAR odometry must start at rest) and keeps
+its speed exactly (``speedDev="0"``); SUMO drives it.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import xml.sax.saxutils as saxutils
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import sumolib
+
+from ladfn_sumo.errors import LadfnError
+
+GOAL_MARGIN = 40.0  # [m] of route beyond the goal (run.goal_margin)
+TYPES = {  # SUMO vType attributes of the loop's vehicles (the shipped scenes' sizes)
+    "car": 'vClass="passenger" length="4.5" width="1.8" height="1.5"',
+    "van": 'vClass="delivery" length="5.8" width="2.1" height="2.6"',
+}
+LENGTHS = {"car": 4.5, "van": 5.8}
+EGO_TYPE = '<vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>'
+LANE_WORDS = {"same": 0, "left": 1, "right": -1}
+
+
+class AuthoringError(LadfnError):
+    """A route, lane or traffic spec that cannot be built on this network."""
+
+
+@dataclass(frozen=True)
+class Traffic:
+    type: str  # car, van
+    lane: int  # lanes left of the ego's (negative: right)
+    gap: float  # [m] its front ahead of the ego's front (negative: behind)
+    speed: float  # [m/s] the most it drives
+
+    @staticmethod
+    def parse(spec: str) -> "Traffic":
+        parts = spec.split(":")
+        if len(parts) != 4:
+            raise AuthoringError(f"--traffic {spec!r}: write TYPE:LANE:GAP:SPEED, e.g. van:left:+6:8")
+        kind, lane, gap, speed = parts
+        if kind not in TYPES:
+            raise AuthoringError(f"--traffic {spec!r}: type {kind!r} is not one of {', '.join(TYPES)}")
+        try:
+            offset = LANE_WORDS[lane] if lane in LANE_WORDS else int(lane)
+            gap_m, speed_ms = float(gap), float(speed)
+        except ValueError:
+            raise AuthoringError(f"--traffic {spec!r}: LANE is left, right, same or a signed lane count; "
+                                 "GAP and SPEED are numbers (m, m/s)") from None
+        if not 0.0 < speed_ms <= 40.0:
+            raise AuthoringError(f"--traffic {spec!r}: speed {speed_ms:g} m/s is not in (0, 40]")
+        return Traffic(kind, offset, gap_m, speed_ms)
+
+
+def random_traffic(count: int, seed: int, lanes: int, ego_lane: int) -> list[Traffic]:
+    """``count`` vehicles on the start edge's ``lanes`` within 40 m of the ego, none
+    overlapping another or the ego (8 m apart in a lane), cars and vans, 5-11 m/s."""
+    rng = np.random.default_rng(seed)
+    placed: list[Traffic] = []
+    for _ in range(200 * max(count, 1)):
+        if len(placed) == count:
+            break
+        candidate = Traffic(str(rng.choice(list(TYPES))), int(rng.integers(0, lanes)) - ego_lane,
+                            round(float(rng.uniform(-25.0, 40.0)), 1), round(float(rng.uniform(5.0, 11.0)), 1))
+        taken = [(0, 0.0)] + [(t.lane, t.gap) for t in placed]
+        if all(lane != candidate.lane or abs(gap - candidate.gap) >= 8.0 for lane, gap in taken):
+            placed.append(candidate)
+    if len(placed) < count:
+        raise AuthoringError(f"--random-traffic {count}: only {len(placed)} vehicles fit within 40 m of the ego "
+                             f"on {lanes} lanes")
+    return placed
+
+
+def ego_route(net, start: str | None, goal: str | None, length: float | None) -> list:
+    """The edges of the ego's route (sumolib edges)."""
+    edges = {e.getID(): e for e in net.getEdges() if e.allows("passenger")}
+    for flag, edge in (("--from", start), ("--to", goal)):
+        if edge is not None and edge not in edges:
+            near = ", ".join(sorted(edges)[:5])
+            raise AuthoringError(f"{flag} {edge}: no edge cars may use has this id (some that do: {near})")
+    if goal is not None:
+        if start is None:
+            raise AuthoringError("--to needs --from")
+        path, _ = net.getShortestPath(edges[start], edges[goal], vClass="passenger")
+        if not path:
+            raise AuthoringError(f"--from {start} --to {goal}: no route for cars between them")
+        return list(path)
+    if length is None:
+        raise AuthoringError("give --to EDGE or --length M")
+    first = edges[start] if start else max(edges.values(), key=lambda e: (e.getLength(), e.getID()))
+    route, total = [first], first.getLength()
+    while total < length + GOAL_MARGIN + 30.0:  # the start position and the margin beyond the goal
+        ahead = [e for e in route[-1].getOutgoing() if e.allows("passenger") and e not in route]
+        if not ahead:
+            break
+        route.append(min(ahead, key=lambda e: (_turn(route[-1], e), e.getID())))
+        total += route[-1].getLength()
+    return route
+
+
+def _turn(a, b) -> float:
+    """|heading change| [rad] from the end of edge a to the start of edge b."""
+    sa, sb = a.getShape(), b.getShape()
+    ha = math.atan2(sa[-1][1] - sa[-2][1], sa[-1][0] - sa[-2][0])
+    hb = math.atan2(sb[1][1] - sb[0][1], sb[1][0] - sb[0][0])
+    return abs(math.remainder(hb - ha, 2 * math.pi))
+
+
+def car_lanes(edge) -> list[int]:
+    return [lane.getIndex() for lane in edge.getLanes() if lane.allows("passenger")]
+
+
+def start_lane(edge, lane: int | None = None) -> int:
+    """The ego's start lane: ``lane``, or the middle car lane (the right one of two)."""
+    lanes = car_lanes(edge)
+    if not lanes:
+        raise AuthoringError(f"edge {edge.getID()}: no lane for cars")
+    chosen = lanes[(len(lanes) - 1) // 2] if lane is None else lane
+    if chosen not in lanes:
+        raise AuthoringError(f"--lane {chosen}: edge {edge.getID()} has car lanes {lanes}")
+    return chosen
+
+
+def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: list, length: float | None,
+                   traffic: list[Traffic], speed: float, lane: int | None = None) -> Path:
+    """``out`` (.sumocfg) and its routes beside it (``<stem>.rou.xml``); returns the routes' path."""
+    first = route[0]
+    lanes, ego_lane = car_lanes(first), start_lane(first, lane)
+    behind = max([LENGTHS[t.type] - t.gap for t in traffic] + [0.0])
+    depart = max(10.0, 5.0 + behind)  # the ego's front; room for everything behind it
+    total = sum(e.getLength() for e in route)
+    if length is not None and depart + length + GOAL_MARGIN > total:
+        raise AuthoringError(f"--length {length:g}: the route has {total - depart - GOAL_MARGIN:.0f} m to drive "
+                             f"(it needs {GOAL_MARGIN:g} m beyond the goal); give a shorter --length or another --from")
+    body = [EGO_TYPE]
+    for kind, top in sorted({(t.type, t.speed) for t in traffic}):
+        body.append(f'<vType id="{kind}_{top:g}" {TYPES[kind]} maxSpeed="{top:g}" speedDev="0" sigma="0.2"/>')
+    body.append(f'<route id="ego_route" edges="{" ".join(e.getID() for e in route)}"/>')
+    params = '<param key="ladfn.ego" value="true"/>'
+    if length is not None:
+        params += f'<param key="ladfn.run_length" value="{length:g}"/>'
+    params += f'<param key="ladfn.speed" value="{speed:g}"/>'
+    body.append(f'<vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="{depart:g}" '
+                f'departLane="{ego_lane}" departSpeed="0">{params}</vehicle>')
+    for k, t in enumerate(traffic):
+        where = ego_lane + t.lane
+        if where not in lanes:
+            raise AuthoringError(f"traffic {k + 1} ({t.type}, lane {t.lane:+d}): edge {first.getID()} has car lanes "
+                                 f"{lanes} and the ego starts in lane {ego_lane}")
+        pos = depart + t.gap
+        if not LENGTHS[t.type] <= pos <= first.getLength():
+            raise AuthoringError(f"traffic {k + 1} ({t.type}, gap {t.gap:+g} m): its front would start at {pos:.0f} m "
+                                 f"of edge {first.getID()}, which is {first.getLength():.0f} m long")
+        body.append(f'<vehicle id="{t.type}{k}" type="{t.type}_{t.speed:g}" route="ego_route" depart="0" '
+                    f'departPos="{pos:g}" departLane="{where}" departSpeed="0"/>')
+    out = Path(out)
+    routes = out.with_name(out.name.removesuffix(".sumocfg") + ".rou.xml")
+    out.parent.mkdir(parents=True, exist_ok=True)
+
+    def rel(*paths) -> str:  # paths in a .sumocfg are relative to it
+        return saxutils.quoteattr(",".join(os.path.relpath(Path(p).resolve(), out.parent.resolve()) for p in paths))
+
+    routes.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by tools/make_scenario.py -->\n<routes>\n'
+                      + "".join(f"    {line}\n" for line in body) + "</routes>\n")
+    additional = f"        <additional-files value={rel(*poly_files)}/>\n" if poly_files else ""
+    out.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<configuration>\n    <input>\n'
+                   f"        <net-file value={rel(net_file)}/>\n"
+                   f"        <route-files value={rel(routes)}/>\n{additional}"
+                   "    </input>\n    <time>\n        <step-length value=\"0.1\"/>\n    </time>\n</configuration>\n")
+    return routes
+
+
+def read_net(path: Path):
+    try:
+        return sumolib.net.readNet(str(path))
+    except Exception as err:  # sumolib raises whatever its parser met
+        raise AuthoringError(f"{path}: not a readable SUMO network ({type(err).__name__}); "
+                             "build one with netconvert or tools/import_osm.py") from None

@@ -1,0 +1,99 @@
+#!/usr/bin/env python
+"""An OpenStreetMap extract to a SUMO network and a polygon file for the world.
+
+    python tools/import_osm.py tools/osm/sample.osm --out networks/mine/
+    python tools/make_scenario.py networks/mine/mine.net.xml --poly networks/mine/mine.poly.xml --length 150 \\
+        --out scenarios/mine.sumocfg
+    python -m ladfn_sumo.run scenarios/mine.sumocfg
+
+netconvert keeps the roads cars may use (OSM's lanes, junctions joined, isolated edges
+removed); polyconvert, with the typemap tools/osm/typemap.xml and --all-attributes, turns
+buildings (keeping their height and building:levels tags), forests, woods, parks and
+scrub, tree and street-lamp nodes into the polygons and POIs the world builder knows.
+The polygons are then checked against the drivable road, one line for each that overlaps
+it (the world clips them by default: world.overlaps). Writes OUT/<name>.net.xml and
+OUT/<name>.poly.xml, <name> the folder's name.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from ladfn_sumo.errors import LadfnError, fail  # noqa: E402
+
+TYPEMAP = ROOT / "tools" / "osm" / "typemap.xml"
+NETCONVERT = ["--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "true", "--junctions.join", "true",
+              "--geometry.remove", "true", "--roundabouts.guess", "true", "--tls.guess-signals", "true",
+              "--no-turnarounds", "true", "--output.street-names", "true", "--no-warnings", "true"]
+POLYCONVERT = ["--all-attributes", "true", "--osm.merge-relations", "0", "--no-warnings", "true"]
+
+
+def tool(name: str) -> str:
+    found = shutil.which(name, path=str(Path(sys.executable).parent)) or shutil.which(name)
+    if found is None:
+        fail(f"{name} not found: install the eclipse-sumo wheel (make setup)")
+    return found
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("osm", type=Path, help="an OpenStreetMap .osm (XML) file")
+    parser.add_argument("--out", type=Path, required=True, help="the network's folder, e.g. networks/mine/")
+    parser.add_argument("--overwrite", action="store_true", help="replace the folder's network and polygons")
+    args = parser.parse_args(argv)
+    try:
+        print(convert(args.osm, args.out, args.overwrite))
+    except LadfnError as err:
+        fail(str(err))
+
+
+def convert(osm: Path, out: Path, overwrite: bool) -> str:
+    from ladfn_sumo.errors import ScenarioError
+    from ladfn_sumo.simulation.network import load_network
+    from ladfn_sumo.world.static import WorldConfig, check_overlaps, read_shapes
+
+    if not osm.is_file():
+        raise ScenarioError(osm, "not found; give an OpenStreetMap .osm file")
+    name = out.resolve().name
+    net, poly = out / f"{name}.net.xml", out / f"{name}.poly.xml"
+    if not overwrite and (net.exists() or poly.exists()):
+        raise ScenarioError(out, f"already holds {net.name} or {poly.name}; pass --overwrite to replace them")
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(dir=out, prefix=".import.") as scratch:  # both files appear, or neither
+        tmp_net, tmp_poly = Path(scratch) / net.name, Path(scratch) / poly.name
+        _run([tool("netconvert"), "--osm-files", str(osm), "-o", str(tmp_net), *NETCONVERT], osm, "netconvert")
+        _run([tool("polyconvert"), "--net-file", str(tmp_net), "--osm-files", str(osm), "--type-file", str(TYPEMAP),
+              "-o", str(tmp_poly), *POLYCONVERT], osm, "polyconvert")
+        network = load_network(tmp_net)
+        shapes = read_shapes(tmp_poly)
+        overlaps = check_overlaps(network, (tmp_poly,), WorldConfig(overlaps="keep"))
+        tmp_net.replace(net)
+        tmp_poly.replace(poly)
+    kinds = {}
+    for shape in shapes:
+        kinds[shape.type] = kinds.get(shape.type, 0) + 1
+    edges = {lane.edge_id for lane in network.lanes if lane.drivable}
+    summary = ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items()))
+    return (f"{net}: {len(edges)} edges for cars\n{poly}: {summary or 'no shapes'}\n"
+            f"{len(overlaps)} shapes overlap the drivable road (each reported above; the world clips them, world.overlaps)")
+
+
+def _run(command: list[str], source: Path, what: str) -> None:
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        from ladfn_sumo.errors import ScenarioError
+
+        last = [line for line in done.stderr.splitlines() if line.strip()][-1:] or ["no message"]
+        raise ScenarioError(source, f"{what} failed: {last[0].strip()}")
+
+
+if __name__ == "__main__":
+    main()
