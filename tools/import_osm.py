@@ -72,11 +72,11 @@ def convert(osm: Path, out: Path, overwrite: bool) -> str:
         _run([tool("netconvert"), "--osm-files", str(osm), "-o", str(tmp_net), *NETCONVERT], osm, "netconvert")
         _run([tool("polyconvert"), "--net-file", str(tmp_net), "--osm-files", str(osm), "--type-file", str(TYPEMAP),
               "-o", str(tmp_poly), *POLYCONVERT], osm, "polyconvert")
-        network = load_network(tmp_net)
-        shapes = read_shapes(tmp_poly)
-        overlaps = check_overlaps(network, (tmp_poly,), WorldConfig(overlaps="keep"))
+        load_network(tmp_net)  # readable, with roads for cars
         tmp_net.replace(net)
         tmp_poly.replace(poly)
+    network, shapes = load_network(net), read_shapes(poly)
+    overlaps = check_overlaps(network, (poly,), WorldConfig())  # each reported as the world will treat it
     kinds = {}
     for shape in shapes:
         kinds[shape.type] = kinds.get(shape.type, 0) + 1

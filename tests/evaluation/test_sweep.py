@@ -115,3 +115,28 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
     finally:
         cluster.shutdown()
         ray.shutdown()
+
+
+def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path):
+    import signal
+    import time
+
+    straight_network(tmp_path, length=120.0)
+    routes(tmp_path, "", run_length=30.0)
+    scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", name="tiny")
+    out = tmp_path / "sweep"
+    command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--scenes", str(scene), "--seeds", "2",
+               "--methods", "Vanilla Stanley", "--ranges", "45", "--jobs", "1", "--out", str(out)]
+    sweep_run = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 300
+    while not list(out.rglob("metrics.json")) and time.monotonic() < deadline:  # the first run finished
+        time.sleep(0.2)
+    sweep_run.send_signal(signal.SIGTERM)  # while the second runs
+    _, stderr = sweep_run.communicate(timeout=60)
+    assert sweep_run.returncode == 130, stderr
+    assert stderr.strip().splitlines()[-1].startswith("interrupted: after 1 of 2 runs")
+    assert len(list(out.rglob("metrics.json"))) == 1
+    assert not [p for p in out.rglob(".*") if p.is_dir()], "a staging folder was left"
+    resumed = subprocess.run(command, capture_output=True, text=True)
+    assert resumed.returncode == 0 and "2 runs, 1 already done, 1 to run" in resumed.stdout, resumed.stderr[-2000:]
+    assert len(list(out.rglob("metrics.json"))) == 2
