@@ -44,8 +44,10 @@ def fail(message: str) -> NoReturn:
 
 def interruptible() -> None:
     """Make SIGTERM behave as Ctrl-C (a KeyboardInterrupt), so that both unwind through the
-    same ``finally`` blocks: staging folders removed, SUMO closed."""
+    same ``finally`` blocks: staging folders removed, SUMO closed. Ctrl-C raises even where
+    the shell started us with SIGINT ignored (a background job)."""
     signal.signal(signal.SIGTERM, _interrupt)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def interrupted(what: str) -> NoReturn:

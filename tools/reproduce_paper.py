@@ -22,10 +22,11 @@ LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
 from __future__ import annotations
 
 import argparse
+import multiprocessing
 import os
+import queue as queue_module
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -67,17 +68,44 @@ def parse(argv=None) -> argparse.Namespace:
 
 
 def execute(todo, out: Path, jobs: int, report) -> None:
-    # A fresh process per run (libsumo holds one simulation); SIGTERM unwinds it as Ctrl-C does.
-    pool = ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1, initializer=interruptible)
+    """Each run in a fresh process (libsumo holds one simulation), at most ``jobs`` at once.
+    On Ctrl-C or SIGTERM every running worker is stopped the same way (its staging folder
+    removed) and nothing queued starts."""
+    context = multiprocessing.get_context("spawn")
+    results = context.Queue()
+    queue, running = list(enumerate(todo)), {}
     try:
-        for future in as_completed([pool.submit(sweep.run_job_safely, job, out) for job in todo]):
-            report(future.result())
-    except KeyboardInterrupt:  # the workers of a SIGTERM'd sweep stop too, their staging folders removed
-        for process in list(pool._processes.values()):
-            process.terminate()
+        while queue or running:
+            while queue and len(running) < jobs:
+                index, job = queue.pop(0)
+                running[index] = context.Process(target=_work, args=(index, job, out, results), daemon=True)
+                running[index].start()
+            try:
+                index, result = results.get(timeout=1.0)
+            except queue_module.Empty:  # a worker that died without a word is reported, not waited for
+                for index, process in list(running.items()):
+                    if not process.is_alive() and results.empty():
+                        running.pop(index).join()
+                        report((todo[index], None, f"the worker died (exit code {process.exitcode})"))
+                continue
+            running.pop(index).join()
+            report(result)
+    except KeyboardInterrupt:
+        for process in running.values():
+            process.terminate()  # SIGTERM: the worker unwinds as Ctrl-C does
+        for process in running.values():
+            process.join(timeout=30)
+            if process.is_alive():
+                process.kill()
         raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _work(index: int, job, out: Path, results) -> None:
+    interruptible()
+    try:
+        results.put((index, sweep.run_job_safely(job, out)))
+    except KeyboardInterrupt:  # stopped by the driver: its line says so, the worker adds nothing
+        pass
 
 
 def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None:

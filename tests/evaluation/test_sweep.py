@@ -131,7 +131,8 @@ def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path
     deadline = time.monotonic() + 300
     while not list(out.rglob("metrics.json")) and time.monotonic() < deadline:  # the first run finished
         time.sleep(0.2)
-    sweep_run.send_signal(signal.SIGTERM)  # while the second runs
+    time.sleep(2.0)  # the driver has its result; the second run (a new process: imports, world, SUMO) is starting
+    sweep_run.send_signal(signal.SIGTERM)
     _, stderr = sweep_run.communicate(timeout=60)
     assert sweep_run.returncode == 130, stderr
     assert stderr.strip().splitlines()[-1].startswith("interrupted: after 1 of 2 runs")
