@@ -4,7 +4,8 @@ bicycle -> SUMO, one 0.1 s tick at a time.
 The controllers see only the *estimated* pose (the odometry's, mapped into the world
 through the known start pose); the bicycle moves the true ego in SUMO. Collisions (true
 ego box against the traffic boxes, and against the footprints of buildings, tree trunks
-and poles) and road departure (true centre beyond a road edge) are judged on the truth. The ego starts from rest, as a LIDAR odometry must.
+and poles) and road departure (true centre beyond a road edge) are judged on the truth.
+The ego starts from rest, as a LIDAR odometry must.
 
 Methods: ``stanley`` (Vanilla Stanley: its start lane's centre at the speed of the
 traffic within ``traffic_radius``, the cruise speed when none) and ``ladfn`` (the PPO
@@ -142,16 +143,10 @@ class ClosedLoop:
             if tick.events.ego_removed:
                 end_reason = "sumo: ego removed"
                 break
-            mine = _footprint(true.x, true.y, true.yaw, box.length, box.width)
-            hit = next((v.id for v in tick.traffic if mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width))),
-                       None)
-            if hit is not None:
-                end_reason, hit = "collision", f"vehicle {hit}"
-                break
-            struck = solid.query(mine, predicate="intersects")
-            if len(struck):
-                first = obstacles[int(np.min(struck))]
-                end_reason, hit = "collision_static", f"{first.label} {first.id}"
+            crash = _collision(_footprint(true.x, true.y, true.yaw, box.length, box.width), tick.traffic, solid,
+                               obstacles)
+            if crash is not None:
+                end_reason, hit = crash
                 break
             section = frame.section(s_true)
             if not section.edge_right <= y_true <= section.edge_left:
@@ -213,6 +208,18 @@ def _footprint(x: float, y: float, yaw: float, length: float, width: float) -> P
     c, s = math.cos(yaw), math.sin(yaw)
     corners = [(dx * length / 2, dy * width / 2) for dx, dy in ((1, 1), (1, -1), (-1, -1), (-1, 1))]
     return Polygon([(x + c * a - s * b, y + s * a + c * b) for a, b in corners])
+
+
+def _collision(mine: Polygon, traffic, solid: shapely.STRtree, obstacles) -> tuple[str, str] | None:
+    """(end reason, what was hit) when the ego's footprint meets a vehicle or static structure."""
+    for v in traffic:
+        if mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width)):
+            return "collision", f"vehicle {v.id}"
+    struck = solid.query(mine, predicate="intersects")
+    if len(struck):
+        first = obstacles[int(np.min(struck))]
+        return "collision_static", f"{first.label} {first.id}"
+    return None
 
 
 class _Recorder:

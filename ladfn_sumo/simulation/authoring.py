@@ -23,11 +23,9 @@ import sumolib
 from ladfn_sumo.errors import LadfnError
 
 GOAL_MARGIN = 40.0  # [m] of route beyond the goal (run.goal_margin)
-TYPES = {  # SUMO vType attributes of the loop's vehicles (the shipped scenes' sizes)
-    "car": 'vClass="passenger" length="4.5" width="1.8" height="1.5"',
-    "van": 'vClass="delivery" length="5.8" width="2.1" height="2.6"',
-}
-LENGTHS = {"car": 4.5, "van": 5.8}
+SIZES = {"car": ("passenger", 4.5, 1.8, 1.5), "van": ("delivery", 5.8, 2.1, 2.6)}  # the shipped scenes': vClass, l, w, h [m]
+TYPES = {kind: f'vClass="{c}" length="{l:g}" width="{w:g}" height="{h:g}"' for kind, (c, l, w, h) in SIZES.items()}
+LENGTHS = {kind: size[1] for kind, size in SIZES.items()}
 EGO_TYPE = '<vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>'
 LANE_WORDS = {"same": 0, "left": 1, "right": -1}
 
