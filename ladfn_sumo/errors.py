@@ -50,6 +50,16 @@ def interruptible() -> None:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
+def caused_by_interrupt(error: BaseException) -> bool:
+    """Whether Ctrl-C or SIGTERM is behind ``error``: a signal that lands inside compiled
+    code (a numba dispatcher loading its cache) comes out as a SystemError caused by it."""
+    while error is not None:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        error = error.__cause__ or error.__context__
+    return False
+
+
 def interrupted(what: str) -> NoReturn:
     print(f"interrupted: {what}", file=sys.stderr)
     sys.exit(EXIT_INTERRUPTED)

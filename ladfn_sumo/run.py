@@ -35,7 +35,7 @@ import argparse
 import time
 from pathlib import Path
 
-from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible
+from ladfn_sumo.errors import LadfnError, caused_by_interrupt, fail, interrupted, interruptible
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -119,7 +119,9 @@ def main(argv: list[str] | None = None) -> None:
         run(args)
     except LadfnError as err:
         fail(str(err))
-    except KeyboardInterrupt:
+    except BaseException as err:
+        if not caused_by_interrupt(err):
+            raise
         interrupted("the run was stopped; nothing was written and earlier results are as they were")
 
 

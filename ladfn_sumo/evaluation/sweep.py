@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ladfn_sumo.errors import caused_by_interrupt
+
 METHODS = {  # label -> (method, filter)
     "Vanilla Stanley": ("stanley", False),
     "Vanilla Stanley + F": ("stanley", True),
@@ -72,7 +74,9 @@ def run_job_safely(job: Job, out: Path) -> tuple[Job, dict | None, str | None]:
     for _ in range(2):
         try:
             return job, run_job(job, out), None
-        except Exception:  # a crashed run is retried once, then reported
+        except Exception as err:  # a crashed run is retried once, then reported; a stopped one is not retried
+            if caused_by_interrupt(err):
+                raise KeyboardInterrupt from err
             error = traceback.format_exc(limit=3)
     return job, None, error
 

@@ -201,3 +201,16 @@ def test_a_building_drawn_onto_the_road_is_clipped_with_a_warning_and_the_run_go
     assert m["end_reason"] == "goal" and m["world_overlaps"] == 1 and m["collided_with"] is None
     assert any("polygon 'wall' (building) overlaps the drivable road by 67.5 m^2; clipped" in r.getMessage()
                for r in caplog.records)
+
+
+def test_an_interrupt_inside_compiled_code_counts_as_an_interrupt():
+    from ladfn_sumo.errors import caused_by_interrupt
+
+    try:
+        try:
+            raise KeyboardInterrupt
+        except KeyboardInterrupt as inner:
+            raise SystemError("returned a result with an exception set") from inner
+    except SystemError as err:
+        assert caused_by_interrupt(err)
+    assert not caused_by_interrupt(ValueError("a crash"))
