@@ -67,3 +67,21 @@ def _first_of_each(keys):
             out[n] = i
             n += 1
     return out[:n]
+
+
+def boxes_overlap(a: np.ndarray, b: np.ndarray, margin: float = 0.0) -> np.ndarray:
+    """Whether oriented rectangles overlap (the separating-axis test), broadcast over the
+    leading axes of ``a`` and ``b``: each (..., 5) as x, y, yaw [rad], length, width [m].
+    ``margin`` [m] grows every side of both boxes (0: the boxes themselves; touching
+    counts as overlap, as shapely's ``intersects`` does)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    ca, sa, cb, sb = np.cos(a[..., 2]), np.sin(a[..., 2]), np.cos(b[..., 2]), np.sin(b[..., 2])
+    ha, wa = 0.5 * a[..., 3] + margin, 0.5 * a[..., 4] + margin
+    hb, wb = 0.5 * b[..., 3] + margin, 0.5 * b[..., 4] + margin
+    dx, dy = b[..., 0] - a[..., 0], b[..., 1] - a[..., 1]
+    separated = np.zeros(np.broadcast(dx, ca, cb).shape, dtype=bool)
+    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):  # the four edge normals
+        reach_a = ha * np.abs(ca * ux + sa * uy) + wa * np.abs(-sa * ux + ca * uy)
+        reach_b = hb * np.abs(cb * ux + sb * uy) + wb * np.abs(-sb * ux + cb * uy)
+        separated |= np.abs(dx * ux + dy * uy) > reach_a + reach_b
+    return ~separated

@@ -9,7 +9,9 @@ The ego starts from rest, as a LIDAR odometry must.
 
 Methods: ``stanley`` (Vanilla Stanley: its start lane's centre at the speed of the
 traffic within ``traffic_radius``, the cruise speed when none) and ``ladfn`` (the PPO
-planner's waypoints, replanned every ``replan_every`` seconds). ``filter`` is "+F".
+planner's waypoints, replanned every ``replan_every`` seconds; between plans the speed
+controller follows the plan's commanded speeds step by step, as the MDP assumed).
+``filter`` is "+F". With the ``oracle`` odometry the "estimate" is the truth.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.errors import ScenarioError
 from ladfn_sumo.evaluation.metrics import drift_metrics, drift_over_time, path_length
-from ladfn_sumo.geometry import invert, planar_pose, transform_points, voxel_keys, voxel_pick, yaw_of
+from ladfn_sumo.geometry import boxes_overlap, invert, planar_pose, transform_points, voxel_keys, voxel_pick, yaw_of
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -63,7 +65,8 @@ class ClosedLoop:
         self.scenario = scenario
         self.config = config
         self.sim = CoSimulation(scenario, config.run.seed, config.world, config.casting, config.lidar, config.sumo)
-        self.odometry = make_odometry(config.odometry, config.lidar)
+        self._truth = np.eye(4)  # the true sensor pose in the odometry frame, this tick (the oracle's)
+        self.odometry = make_odometry(config.odometry, config.lidar, truth=lambda: self._truth)
         self.stanley = StanleyController(config.stanley)
         self.planner = None
         if config.run.method == "ladfn":
@@ -96,6 +99,8 @@ class ClosedLoop:
         est = np.eye(4)
         est_box = (box.x, box.y, box.yaw)
         y_c, next_plan, target_speed = 0.0, 0.0, self.scenario.cruise_speed
+        plan_start, speeds = 0.0, np.array([target_speed])  # the plan's commanded speed per planner step
+        min_gap = math.inf
         record = _Recorder()
         timing = sim.timing
         end_reason, teleported, t, hit = "timeout", set(), 0.0, None
@@ -104,10 +109,13 @@ class ClosedLoop:
         traffic: tuple[VehicleBox, ...] = ()  # as the last tick left it
         while True:
             clock = time.perf_counter()
-            if self.planner is not None and t >= next_plan:
-                path, target_speed = self._ladfn_path(est_box, (true.x, true.y, true.yaw), traffic, y_c)
-                next_plan = t + cfg.planner.replan_every
-            elif self.planner is None:
+            if self.planner is not None:
+                if t >= next_plan:
+                    path, speeds = self._ladfn_path(est_box, true, traffic, y_c)
+                    plan_start, next_plan = t, t + cfg.planner.replan_every
+                k = int((t - plan_start) / cfg.planner.step_duration + 1e-9)
+                target_speed = float(speeds[min(k, len(speeds) - 1)])
+            else:
                 target_speed = self._traffic_speed(true, traffic)
             clock = _lap(timing, "planner", clock)
             steer = self.stanley.steer(*est_box, true.speed, path)
@@ -122,17 +130,18 @@ class ClosedLoop:
             clock = time.perf_counter()
             found = features.extract(scan.points, scan.ring)
             clock = _lap(timing, "features", clock)
+            sensor_now = sim.sensor_pose((true.x, true.y, true.yaw))
+            if start_sensor is None:
+                start_sensor = sensor_now
+            self._truth = invert(start_sensor) @ sensor_now
             est = self.odometry.register(scan.points, scan.time, scan.ring, found=found)
             clock = _lap(timing, "odometry", clock)
-            if start_sensor is None:
-                start_sensor = sim.sensor_pose((true.x, true.y, true.yaw))
             world_sensor = start_sensor @ est
             est_pose = world_sensor @ invert(mount)
             est_box = (float(est_pose[0, 3]), float(est_pose[1, 3]), yaw_of(est_pose))
             edges = transform_points(world_sensor, scan.points[found.less_sharp])
             y_c = features.feature_centroid(frame.to_frenet(edges[:, :2])[:, 1], cfg.run.yc_scale) if len(edges) else 0.0
-            record.add(t, invert(start_sensor) @ sim.sensor_pose((true.x, true.y, true.yaw)), est, (true.x, true.y),
-                       est_box[:2], tick.traffic)
+            record.add(t, self._truth, est, (true.x, true.y), est_box[:2], tick.traffic)
             if record.count % MAP_EVERY == 1:
                 record.map_add(transform_points(world_sensor, scan.points))
             _lap(timing, "record", clock)
@@ -143,8 +152,10 @@ class ClosedLoop:
             if tick.events.ego_removed:
                 end_reason = "sumo: ego removed"
                 break
-            crash = _collision(_footprint(true.x, true.y, true.yaw, box.length, box.width), tick.traffic, solid,
-                               obstacles)
+            mine = _footprint(true.x, true.y, true.yaw, box.length, box.width)
+            min_gap = min([min_gap] + [mine.distance(_footprint(v.x, v.y, v.yaw, v.length, v.width))
+                                       for v in tick.traffic])
+            crash = _collision((true.x, true.y, true.yaw, box.length, box.width), mine, tick.traffic, solid, obstacles)
             if crash is not None:
                 end_reason, hit = crash
                 break
@@ -157,7 +168,7 @@ class ClosedLoop:
                 break
             if t >= timeout:
                 break
-        return record.result(self, end_reason, hit, sorted(teleported), dict(timing), t)
+        return record.result(self, end_reason, hit, sorted(teleported), dict(timing), t, min_gap)
 
     def _goal(self, s0: float) -> float:
         frame, margin = self.sim.frame, self.config.run.goal_margin
@@ -175,27 +186,29 @@ class ClosedLoop:
         near = [v.speed for v in traffic if math.hypot(v.x - true.x, v.y - true.y) <= self.config.run.traffic_radius]
         return float(np.mean(near)) if near else self.scenario.cruise_speed
 
-    def _ladfn_path(self, est_box, true_box, traffic, y_c) -> tuple[ArcSpline, float]:
-        """Waypoints from the planner, on the estimated pose; traffic as the sensor sees it
-        (relative to the true ego) placed around the estimated ego."""
+    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c) -> tuple[ArcSpline, np.ndarray]:
+        """The planner's path, on the estimated pose, and its commanded speeds [m/s] per
+        planner step; traffic as the sensor sees it (relative to the true ego) placed
+        around the estimated ego, with its boxes' sizes; the ego's speed its own (wheel
+        odometry), as the speed controller uses it."""
         frame, pc = self.sim.frame, self.config.planner
         (x_e, y_e), = frame.to_frenet(np.array([est_box[:2]]))
         section = frame.section(x_e)
         cars = []
-        placed = planar_pose(*est_box) @ invert(planar_pose(*true_box))  # world seen from the estimate
+        placed = planar_pose(*est_box) @ invert(planar_pose(true.x, true.y, true.yaw))  # world seen from the estimate
         for v in traffic:
             p = placed @ np.array([v.x, v.y, 0.0, 1.0])
             (xv, yv), = frame.to_frenet(p[None, :2])
             if abs(xv - x_e) < 60.0:
-                cars.append((xv - x_e, yv, v.speed * pc.step_duration))
+                cars.append((xv - x_e, yv, v.speed * pc.step_duration, v.length, v.width))
         state = PlannerState(0.0, float(y_e), float(y_c), section.edge_left, section.edge_right,
-                             np.array(cars, dtype=float).reshape(-1, 3))
-        waypoints = trackable_waypoints(self.planner.plan(state), pc.smoothing, pc.max_lateral_slope)
+                             np.array(cars, dtype=float).reshape(-1, 5), true.speed * pc.step_duration)
+        plan = self.planner.plan(state)
+        waypoints = trackable_waypoints(plan.waypoints, self.planner.smoothing, pc.max_lateral_slope)
         world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
         world[0] = est_box[:2]
         self.stanley.reset()
-        speed = float(waypoints[1, 0] - waypoints[0, 0]) / pc.step_duration
-        return ArcSpline(world), speed
+        return ArcSpline(world), plan.speeds
 
 
 def _lap(timing: dict, stage: str, since: float) -> float:
@@ -210,10 +223,12 @@ def _footprint(x: float, y: float, yaw: float, length: float, width: float) -> P
     return Polygon([(x + c * a - s * b, y + s * a + c * b) for a, b in corners])
 
 
-def _collision(mine: Polygon, traffic, solid: shapely.STRtree, obstacles) -> tuple[str, str] | None:
-    """(end reason, what was hit) when the ego's footprint meets a vehicle or static structure."""
+def _collision(box, mine: Polygon, traffic, solid: shapely.STRtree, obstacles) -> tuple[str, str] | None:
+    """(end reason, what was hit) when the ego's box (x, y, yaw, length, width; ``mine`` its
+    footprint) meets a vehicle's (``geometry.boxes_overlap``, the planner's MDP's test too)
+    or static structure."""
     for v in traffic:
-        if mine.intersects(_footprint(v.x, v.y, v.yaw, v.length, v.width)):
+        if boxes_overlap(box, (v.x, v.y, v.yaw, v.length, v.width)):
             return "collision", f"vehicle {v.id}"
     struck = solid.query(mine, predicate="intersects")
     if len(struck):
@@ -265,14 +280,19 @@ class _Recorder:
         self._mapped = np.insert(self._mapped, np.searchsorted(self._mapped, new), new)
 
     def result(self, loop: ClosedLoop, end_reason: str, hit: str | None, teleported: list[str], timing: dict,
-               duration: float) -> RunResult:
+               duration: float, min_gap: float) -> RunResult:
         cfg = loop.config
         gt, est = np.asarray(self.gt), np.asarray(self.est)
         metrics = drift_metrics(gt, est).as_dict()
+        rate = _yaw_rates(gt, np.asarray(self.times))
         metrics.update({
+            # how hard the true car turns [deg/s]: what the planner's path asks of the estimator
+            "yaw_rate_rms_deg_s": round(float(np.sqrt(np.mean(rate**2))), 3) if len(rate) else 0.0,
+            "yaw_rate_max_deg_s": round(float(np.abs(rate).max()), 3) if len(rate) else 0.0,
             "collision": end_reason in ("collision", "collision_static"),
             "end_reason": end_reason,
-            "collided_with": hit,  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
+            "collided_with": hit,
+            "min_gap_m": round(min_gap, 3) if math.isfinite(min_gap) else None,  # true boxes, ego to traffic; None: none seen  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
             "world_overlaps": len(loop.sim.static.layout.overlaps),  # shapes drawn onto the road (world.overlaps)
             "method": cfg.run.method,
             "filter": cfg.run.filter,
@@ -287,6 +307,12 @@ class _Recorder:
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
                          self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id, self.stage_ticks())
+
+
+def _yaw_rates(poses: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """(n - 1,) [deg/s] the heading's rate between consecutive poses."""
+    yaw = np.unwrap(np.arctan2(poses[:, 1, 0], poses[:, 0, 0]))
+    return np.degrees(np.diff(yaw) / np.maximum(np.diff(times), 1e-9))
 
 
 def drift_profile(result: RunResult) -> tuple[np.ndarray, np.ndarray]:

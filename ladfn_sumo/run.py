@@ -10,7 +10,8 @@ methods:
   stanley  Vanilla Stanley: the start lane's centre at the speed of the traffic within
            20 m (the cruise speed when none is near); perception-unaware.
   ladfn    the shipped PPO planner (paper §IV-B): waypoints towards feature-rich
-           structure and away from traffic, through a cubic spline, tracked by Stanley.
+           structure and away from traffic, through a cubic spline, tracked by Stanley
+           (--policy greedy / keep-lane: the MDP's baselines choose them instead).
   --filter "+F": vehicle points dropped before odometry and features (they still occlude).
   Both drive on the odometry's estimate; collisions and road departure are judged on the truth.
 
@@ -45,8 +46,12 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--method", choices=["stanley", "ladfn"], default=None, help="default: ladfn")
     parser.add_argument("--filter", action="store_true", default=None, help='drop vehicle points ("+F")')
     parser.add_argument("--lidar-range", type=float, default=None, metavar="M", help="default: 45 m")
-    parser.add_argument("--odometry", choices=["kiss", "loam"], default=None,
-                        help="loam: the LOAM-style estimator (default); kiss: KISS-ICP, for comparison")
+    parser.add_argument("--odometry", choices=["kiss", "loam", "oracle"], default=None,
+                        help="loam: the LOAM-style estimator (default); kiss: KISS-ICP, for comparison; "
+                             "oracle: the true pose (no drift: the planner's own closed-loop behaviour)")
+    parser.add_argument("--policy", choices=["ppo", "greedy", "keep-lane"], default=None,
+                        help="who picks ladfn's waypoints: the PPO model (default), or the MDP's greedy "
+                             "one-step lookahead or keep-lane baseline")
     parser.add_argument("--seed", type=int, default=None, help="SUMO's and the LIDAR's randomness (default: 0)")
     parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml", help="settings that differ from the defaults")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="default: results/<scene>_<method>[_f]")
@@ -56,7 +61,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 
 def overrides(args: argparse.Namespace) -> dict:
-    chosen = {"run": {}, "lidar": {}, "odometry": {}}
+    chosen = {"run": {}, "lidar": {}, "odometry": {}, "planner": {}}
     if args.method is not None:
         chosen["run"]["method"] = args.method
     if args.filter:
@@ -67,6 +72,8 @@ def overrides(args: argparse.Namespace) -> dict:
         chosen["lidar"]["range"] = args.lidar_range
     if args.odometry is not None:
         chosen["odometry"]["backend"] = args.odometry
+    if args.policy is not None:
+        chosen["planner"]["policy"] = args.policy
     return {k: v for k, v in chosen.items() if v}
 
 

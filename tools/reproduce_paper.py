@@ -22,9 +22,7 @@ LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
 from __future__ import annotations
 
 import argparse
-import multiprocessing
 import os
-import queue as queue_module
 import sys
 import time
 from pathlib import Path
@@ -33,7 +31,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from ladfn_sumo.errors import fail, interrupted, interruptible  # noqa: E402
-from ladfn_sumo.evaluation import sweep  # noqa: E402
+from ladfn_sumo.evaluation import sweep, workers  # noqa: E402
 from ladfn_sumo.evaluation.plots import comparison_figure  # noqa: E402
 
 
@@ -65,47 +63,6 @@ def parse(argv=None) -> argparse.Namespace:
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
     return args
-
-
-def execute(todo, out: Path, jobs: int, report) -> None:
-    """Each run in a fresh process (libsumo holds one simulation), at most ``jobs`` at once.
-    On Ctrl-C or SIGTERM every running worker is stopped the same way (its staging folder
-    removed) and nothing queued starts."""
-    context = multiprocessing.get_context("spawn")
-    results = context.Queue()
-    queue, running = list(enumerate(todo)), {}
-    try:
-        while queue or running:
-            while queue and len(running) < jobs:
-                index, job = queue.pop(0)
-                running[index] = context.Process(target=_work, args=(index, job, out, results), daemon=True)
-                running[index].start()
-            try:
-                index, result = results.get(timeout=1.0)
-            except queue_module.Empty:  # a worker that died without a word is reported, not waited for
-                for index, process in list(running.items()):
-                    if not process.is_alive() and results.empty():
-                        running.pop(index).join()
-                        report((todo[index], None, f"the worker died (exit code {process.exitcode})"))
-                continue
-            running.pop(index).join()
-            report(result)
-    except KeyboardInterrupt:
-        for process in running.values():
-            process.terminate()  # SIGTERM: the worker unwinds as Ctrl-C does
-        for process in running.values():
-            process.join(timeout=30)
-            if process.is_alive():
-                process.kill()
-        raise
-
-
-def _work(index: int, job, out: Path, results) -> None:
-    interruptible()
-    try:
-        results.put((index, sweep.run_job_safely(job, out)))
-    except KeyboardInterrupt:  # stopped by the driver: its line says so, the worker adds nothing
-        pass
 
 
 def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None:
@@ -148,7 +105,7 @@ def main(argv=None) -> None:
             if args.backend == "ray":
                 execute_ray(todo, args.out, args.jobs, args.address, report)
             else:
-                execute(todo, args.out, args.jobs, report)
+                workers.execute(todo, args.out, args.jobs, report, sweep.run_job_safely)
         except KeyboardInterrupt:
             bar.stop()
             interrupted(f"after {len(finished)} of {len(todo)} runs; the finished ones are kept, "

@@ -1,4 +1,6 @@
-"""One odometry interface, two backends chosen by config (``backend``) or ``--odometry``.
+"""One odometry interface, three backends chosen by config (``backend``) or ``--odometry``:
+``loam`` (the default by calibration), ``kiss`` (KISS-ICP, for comparison) and ``oracle``
+(the true pose, the lower bound of drift; the loop hands it the truth).
 
 ``register(points, times) -> 4x4``: the sensor's pose at the end of the sweep in the
 odometry frame, whose identity is the first sweep's pose. ``points`` are in the sensor
@@ -7,13 +9,14 @@ frame of their firing instants, ``times`` their fractions of the sweep in [0, 1)
 
 from __future__ import annotations
 
-from typing import Literal, Protocol
+from typing import Callable, Literal, Protocol
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.odometry.kiss import KissOdometry, KissSettings
 from ladfn_sumo.odometry.loam import LoamOdometry, LoamSettings
+from ladfn_sumo.odometry.oracle import OracleOdometry
 from ladfn_sumo.sensor.lidar import LidarConfig
 
 
@@ -25,13 +28,19 @@ class Odometry(Protocol):
 class OdometryConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    backend: Literal["kiss", "loam"] = "loam"  # the default by calibration (README)
+    backend: Literal["kiss", "loam", "oracle"] = "loam"  # the default by calibration (README)
     threads: int = Field(0, ge=0)  # for the loam backend's pairing; 0: every core (the result is the same)
     kiss: KissSettings = KissSettings()
     loam: LoamSettings = LoamSettings()
 
 
-def make_odometry(config: OdometryConfig, lidar: LidarConfig) -> Odometry:
+def make_odometry(config: OdometryConfig, lidar: LidarConfig, truth: Callable[[], np.ndarray] | None = None) -> Odometry:
+    """The configured backend; ``truth`` (the true sensor pose in the odometry frame, now)
+    is what the ``oracle`` returns, and only it reads it."""
+    if config.backend == "oracle":
+        if truth is None:
+            raise ValueError("the oracle odometry needs the truth")
+        return OracleOdometry(truth)
     if config.backend == "kiss":
         return KissOdometry(config.kiss, lidar.range, lidar.min_range)
     return LoamOdometry(config.loam, lidar, config.threads)

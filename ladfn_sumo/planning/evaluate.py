@@ -16,22 +16,32 @@ import numpy as np
 from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.planning import mdp
-from ladfn_sumo.planning.mdp import PlannerState
+from ladfn_sumo.planning.mdp import TERMS, Dynamics, PlannerState, RewardConfig
 
 Policy = Callable[[PlannerState, np.ndarray, "gym.Env"], int]
-TERMS = ("feature", "traffic", "progress", "collision", "departure")
 
 
 def keep_lane(state: PlannerState, obs, env) -> int:
-    near = np.hypot(state.traffic[:, 0] - state.x_e, state.traffic[:, 1] - state.y_e) <= env.unwrapped.reward_config.proximity
-    speed = float(np.mean(state.traffic[near, 2])) if near.any() else env.unwrapped.cruise
-    ax = min(mdp.A_X, key=lambda a: abs(a - speed))
-    return mdp.ACTIONS.index((ax, 0.0))
+    return keep_lane_action(state, env.unwrapped.reward_config, env.unwrapped.cruise)
 
 
 def greedy(state: PlannerState, obs, env) -> int:
     inner = env.unwrapped
-    rewards = [mdp.step(state, a, inner.reward_config, inner.cruise).reward for a in range(len(mdp.ACTIONS))]
+    return greedy_action(state, inner.reward_config, inner.cruise, inner.dynamics)
+
+
+def keep_lane_action(state: PlannerState, config: RewardConfig, cruise: float) -> int:
+    """a_y = 0 at the a_x closest to the mean speed of the traffic within the proximity
+    radius (the cruise speed when none is near)."""
+    near = np.hypot(state.traffic[:, 0] - state.x_e, state.traffic[:, 1] - state.y_e) <= config.proximity
+    speed = float(np.mean(state.traffic[near, 2])) if near.any() else cruise
+    ax = min(mdp.A_X, key=lambda a: abs(a - speed))
+    return mdp.ACTIONS.index((ax, 0.0))
+
+
+def greedy_action(state: PlannerState, config: RewardConfig, cruise: float, dynamics: Dynamics) -> int:
+    """The action of the highest immediate reward."""
+    rewards = [o.reward for o in mdp.outcomes(state, range(len(mdp.ACTIONS)), config, cruise, dynamics)]
     return int(np.argmax(rewards))
 
 
@@ -40,16 +50,16 @@ def random_policy(seed: int) -> Policy:
     return lambda state, obs, env: int(rng.integers(len(mdp.ACTIONS)))
 
 
-def act(model, obs: np.ndarray, state: PlannerState, config: mdp.RewardConfig) -> int:
+def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynamics: Dynamics) -> int:
     """The model's deterministic action; a MaskablePPO model sees the state's safe actions
     (``mdp.safe_actions``). Evaluation and the runtime planner both act through this."""
     if isinstance(model, MaskablePPO):
-        return int(model.predict(obs, deterministic=True, action_masks=mdp.safe_actions(state, config))[0])
+        return int(model.predict(obs, deterministic=True, action_masks=mdp.safe_actions(state, config, dynamics))[0])
     return int(model.predict(obs, deterministic=True)[0])
 
 
 def ppo_policy(model) -> Policy:
-    return lambda state, obs, env: act(model, obs, state, env.unwrapped.reward_config)
+    return lambda state, obs, env: act(model, obs, state, env.unwrapped.reward_config, env.unwrapped.dynamics)
 
 
 @dataclass(frozen=True)
@@ -88,3 +98,33 @@ def evaluate(policy: Policy, episodes: int = 1000, seed: int = 0, config: dict |
     env.close()
     return Evaluation(episodes, 1.0 - failed / episodes, float(np.mean(returns)),
                       collided / episodes, departed / episodes, {n: v / episodes for n, v in sums.items()})
+
+
+@dataclass(frozen=True)
+class Smoothness:
+    """What the loop's ``trackable_waypoints`` still has to do to a planner's plans."""
+
+    plans: int
+    reversals: float  # mean sideways reversals a plan (left then right, or back; steps of more than 5 cm)
+    zigzag_share: float  # plans with at least one reversal
+    moved_p95: float  # [m] 95th percentile over plans of the largest lateral shift the smoothing makes
+
+
+def plan_smoothness(planner, episodes: int = 1000, seed: int = 0, smoothing: float = 10.0,
+                    max_slope: float = 0.2) -> Smoothness:
+    """Plan from the first state of each seeded episode of the planner's variant and compare
+    each plan with its smoothed, rate-limited version (``control.spline.trackable_waypoints``)."""
+    from ladfn_sumo.control.spline import trackable_waypoints
+
+    env = gym.make("ladfn-waypoint-v0", config={"variant": planner.config.variant})
+    reversals, moved = [], []
+    for k in range(episodes):
+        env.reset(seed=seed + k)
+        path = planner.plan(env.unwrapped.state).waypoints
+        steps = np.diff(path[:, 1])
+        signs = np.sign(steps[np.abs(steps) > 0.05])
+        reversals.append(int(np.sum(signs[1:] != signs[:-1])))
+        moved.append(float(np.abs(trackable_waypoints(path, smoothing, max_slope)[:, 1] - path[:, 1]).max()))
+    env.close()
+    reversals = np.asarray(reversals)
+    return Smoothness(episodes, float(reversals.mean()), float(np.mean(reversals > 0)), float(np.percentile(moved, 95)))

@@ -1,5 +1,11 @@
 """The runtime planner: unroll the PPO policy n steps through the same abstraction it
-was trained on (traffic at constant speed, ``y_c`` held) and return the waypoints.
+was trained on (its MDP variant's dynamics, traffic at constant speed, ``y_c`` held) and
+return the plan: the waypoints (the ego's positions the MDP predicts, step by step) and
+the speed each step commands (a_x / step_duration), which the loop follows in turn.
+
+``policy`` chooses who acts: ``ppo`` (the model), or, for comparison in the closed loop,
+the MDP's ``greedy`` one-step lookahead or ``keep-lane`` (``evaluate``), which need no
+model. A model trained on the other MDP variant than ``variant`` is refused.
 
 Deterministic actions; a model trained with the safety mask (MaskablePPO, see
 ``training``) gets the same mask here, with the distances it was trained with. The
@@ -15,52 +21,80 @@ import zipfile
 from pathlib import Path
 
 import numpy as np
+from dataclasses import dataclass
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
-from ladfn_sumo.planning.evaluate import act
-from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
+from ladfn_sumo.planning.evaluate import act, greedy_action, keep_lane_action
+from ladfn_sumo.planning.mdp import Dynamics, PlannerState
 from ladfn_sumo.planning.training import load_model
 
-DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"
+DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"  # the vehicle MDP's
+PAPER_MODEL = DEFAULT_MODEL.with_name("ladfn_ppo_paper.zip")  # the paper MDP's
 
 
 class PlannerConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     model: Path | None = None  # None: the shipped model
+    variant: Literal["paper", "vehicle"] = "vehicle"  # the MDP the model was trained on (planning.mdp)
+    policy: Literal["ppo", "greedy", "keep-lane"] = "ppo"  # who acts: the model, or a baseline of the MDP
     horizon: int = Field(10, ge=1)  # n, steps unrolled per plan (the training episode length)
     replan_every: float = Field(1.0, gt=0.0)  # [s] receding horizon
     slots: int = Field(2, ge=0)  # traffic slots, as trained
     step_duration: float = Field(0.4, gt=0.0)  # [s] one planner step, as trained
     cruise_speed: float = Field(8.0, gt=0.0)  # [m/s], as trained
     # The loop follows the waypoints through control.spline.trackable_waypoints:
-    smoothing: float = Field(10.0, ge=0.0)  # lam of the smoothing spline of Y over X; 0: as planned
+    # lam of the smoothing spline of Y over X (0: as planned); None: the variant's, 0 for vehicle (its plans
+    # are followable already: the smoothing would shift them 0.18 m at the 95th percentile) and 10 for paper
+    smoothing: float | None = Field(None, ge=0.0)
     max_lateral_slope: float = Field(0.2, gt=0.0)  # [m sideways per m forward] (1.6 m/s at 8 m/s)
+
+
+@dataclass(frozen=True)
+class Plan:
+    waypoints: np.ndarray  # (n + 1, 2) X, Y in the RL frame, the ego's position first
+    speeds: np.ndarray  # (n,) [m/s] the speed step k commands (a_x / step_duration)
 
 
 class Planner:
     def __init__(self, config: PlannerConfig) -> None:
-        path = Path(config.model or DEFAULT_MODEL)
-        if not path.is_file():
-            raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
         self.config = config
-        trained = self._check_card(path.with_suffix(".json"))
+        self.model = None
+        trained: dict = {}
+        if config.policy == "ppo":
+            path = Path(config.model or (PAPER_MODEL if config.variant == "paper" else DEFAULT_MODEL))
+            if not path.is_file():
+                raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
+            trained = self._check_card(path.with_suffix(".json"))
+            try:
+                self.model = load_model(path)
+            except (zipfile.BadZipFile, KeyError, ValueError) as error:
+                raise ConfigError(f"{path}: not a stable-baselines3 model file ({error}); "
+                                  "train one with python tools/train_planner.py") from None
+            expected = observation_size(config.slots, config.variant)
+            if self.model.observation_space.shape != (expected,):
+                raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this "
+                                  f"planner gives {expected} ({config.slots} traffic slots, the {config.variant} MDP); "
+                                  "retrain it with python tools/train_planner.py")
         # [steps] the training episode, for the elapsed-steps input
         self.duration = int(trained.get("duration", EPISODE_STEPS))
-        self.reward_config = RewardConfig(**trained.get("reward", {}))  # the safety mask's distances
-        try:
-            self.model = load_model(path)
-        except (zipfile.BadZipFile, KeyError, ValueError) as error:
-            raise ConfigError(f"{path}: not a stable-baselines3 model file ({error}); "
-                              "train one with python tools/train_planner.py") from None
-        expected = observation_size(config.slots)
-        if self.model.observation_space.shape != (expected,):
-            raise ConfigError(f"{path}: the model observes {self.model.observation_space.shape[0]} values, this planner "
-                              f"gives {expected} ({config.slots} traffic slots); retrain it with python tools/train_planner.py")
+        self.reward_config = mdp.reward_config(config.variant, trained.get("reward", {}))  # the mask's, the baselines''
+        self.dynamics = Dynamics(variant=config.variant, step_duration=config.step_duration,
+                                 **trained.get("dynamics", {}))
+        self.cruise = config.cruise_speed * config.step_duration  # [m/step]
+
+    @property
+    def smoothing(self) -> float:
+        """The lam the loop smooths this planner's waypoints with (``PlannerConfig.smoothing``)."""
+        if self.config.smoothing is not None:
+            return self.config.smoothing
+        return 0.0 if self.config.variant == "vehicle" else 10.0
 
     @property
     def masked(self) -> bool:
@@ -72,6 +106,10 @@ class Planner:
         if not card_path.is_file():
             return {}
         trained = json.loads(card_path.read_text())["config"].get("env_config", {})
+        variant = model_variant(card_path)
+        if variant != self.config.variant:
+            raise ConfigError(f"{card_path}: the model was trained on the {variant} MDP, not the {self.config.variant} "
+                              f"one; set planner.variant: {variant} or train one with python tools/train_planner.py")
         for key, ours in (("step_duration", self.config.step_duration), ("cruise_speed", self.config.cruise_speed)):
             if key in trained and abs(trained[key] - ours) > 1e-9:
                 raise ConfigError(f"{card_path}: the model was trained with {key}={trained[key]}, not {ours}")
@@ -79,12 +117,29 @@ class Planner:
 
     def action(self, state: PlannerState, k: int = 0) -> int:
         """The policy's action at step k of a plan."""
-        return act(self.model, encode(state, self.config.slots, k, self.duration), state, self.reward_config)
+        if self.config.policy == "greedy":
+            return greedy_action(state, self.reward_config, self.cruise, self.dynamics)
+        if self.config.policy == "keep-lane":
+            return keep_lane_action(state, self.reward_config, self.cruise)
+        obs = encode(state, self.config.slots, k, self.duration, self.config.variant)
+        return act(self.model, obs, state, self.reward_config, self.dynamics)
 
-    def plan(self, state: PlannerState, n: int | None = None) -> np.ndarray:
-        """(n + 1, 2) waypoints (X, Y) in the RL frame, the ego's position first."""
-        points = [(state.x_e, state.y_e)]
+    def plan(self, state: PlannerState, n: int | None = None) -> Plan:
+        """The next n steps (default ``horizon``) from ``state``."""
+        points, speeds = [(state.x_e, state.y_e)], []
         for k in range(n or self.config.horizon):
-            state = mdp.transition(state, self.action(state, k))
+            a = self.action(state, k)
+            speeds.append(mdp.ACTIONS[a][0] / self.config.step_duration)
+            state = mdp.transition(state, a, self.dynamics)
             points.append((state.x_e, state.y_e))
-        return np.asarray(points)
+        return Plan(np.asarray(points), np.asarray(speeds))
+
+
+def model_variant(path: Path) -> str:
+    """The MDP variant a model was trained on, from its card (no card, or a card from before
+    the variants: ``paper``)."""
+    card = Path(path).with_suffix(".json")
+    if not card.is_file():
+        return "paper"
+    data = json.loads(card.read_text())
+    return data.get("variant", data.get("config", {}).get("env_config", {}).get("variant", "paper"))

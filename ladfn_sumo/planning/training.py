@@ -1,25 +1,31 @@
 """PPO training of the waypoint policy with the paper's settings (§IV-B): actor and
-critic MLPs 64-64-32-32-16-16 with ReLU, batch 128, gamma 0.9999 (stable-baselines3).
+critic MLPs 64-64-32-32-16-16 with ReLU, batch 128, gamma 0.9999 (stable-baselines3),
+and each MDP variant's recipe (``RECIPES``; ``TrainConfig.recipe``):
 
-Safety mask (``masked: true``, ``--mask``; an option of ours, not the paper's, and not
-the default): sb3-contrib's MaskablePPO, PPO with invalid-action masking: at every step
-the actions whose next state collides (< 3 m) or leaves the road (``mdp.safe_actions``,
-the MDP's own one-step tests) get zero probability, in training, in evaluation and in
-the runtime planner alike. In the MDP it never fails and out-earns the greedy baseline
-(100 %, return 11.34 against 10.96), but in the closed loop it collides: it learns to
-drive close to traffic, which the loop's vehicle boxes, lane-changing SUMO traffic and a
-tracked spline do not forgive (README, Planner evaluation).
+- ``paper``: the paper's recipe, PPO from scratch, 800 000 steps.
+- ``vehicle`` (the shipped model): the safety mask and the kickstart below, then PPO for
+  400 000 steps with a learning rate falling to 0. In the vehicle MDP the mask's one-step
+  test is the loop's (boxes, margin, the car's speed response), so what it forbids is
+  what the loop would count as a collision; from scratch, plain PPO stayed below greedy
+  (98.2 % success, return 8.64 against greedy's 99.0 % and 9.06 after 800 000 steps) and
+  did not fit 10 minutes, the mask alone reached 98.9 % / 8.98 in 500 000 steps, mask and
+  kickstart 99.3 % / 9.24 in 400 000 (README, Planner evaluation).
 
-Kickstart (``pretrain_states``, ``--kickstart``; an option of ours, not the paper's, and
-not the default): before PPO, the actor is cloned from the greedy one-step lookahead
-(``evaluate.greedy``) and the critic fitted to returns-to-go, on the states an
-epsilon-greedy rollout of the training distribution visits (``pretrain``); PPO then
-trains as the paper says, with ``lr_decay``. From scratch (the default, the paper's
-recipe) PPO settles below greedy on the evaluation states (return 10.88 with seed 0,
-10.70 with seed 1, greedy 10.96): it rarely finds the lateral gap-opening that the
-traffic term T pays for. Kickstarted it keeps that and improves on its teacher (11.17
-and 11.26), but it also inherits greedy's closeness to traffic: in scene 2 it changes
-into the van's lane right behind it and runs into its back (README, Planner evaluation).
+Safety mask (``masked``, ``--mask``): sb3-contrib's MaskablePPO, PPO with invalid-action
+masking: at every step the actions whose next step collides or leaves the road
+(``mdp.safe_actions``, the MDP's own one-step tests) get zero probability, in training,
+in evaluation and in the runtime planner alike. In the paper's MDP (the 3 m circle, an
+ego that changes speed at will) it never fails and out-earns greedy (100 %, 11.34
+against 10.96) but collides in the closed loop: it learns to pass traffic right at the
+circle, which the loop's boxes do not forgive.
+
+Kickstart (``pretrain_states``, ``--kickstart``): before PPO, the actor is cloned from
+the greedy one-step lookahead (``evaluate.greedy``) and the critic fitted to
+returns-to-go, on the states an epsilon-greedy rollout of the training distribution
+visits (``pretrain``); PPO then trains with ``lr_decay``. In the paper's MDP it
+improves on its teacher (11.17 against 10.96) and inherits its closeness to traffic
+there: in scene 2 it ran into the back of a van 5.2 m ahead between centres, which the
+3 m circle counts as clear.
 
 Training is observed through callbacks: an evaluation callback keeps the best model on
 seeded evaluation states; TensorBoard logs are written when tensorboard is installed.
@@ -37,6 +43,8 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import torch
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field
 from sb3_contrib import MaskablePPO
 from sb3_contrib.common.maskable.callbacks import MaskableEvalCallback
@@ -50,11 +58,16 @@ from ladfn_sumo.planning.evaluate import evaluate, greedy, ppo_policy
 
 NET = [64, 64, 32, 32, 16, 16]  # the paper's hidden layers, actor and critic
 KICKSTART = {"pretrain_states": 100_000, "lr_decay": True}  # the kickstart's settings (--kickstart)
+RECIPES = {  # each variant's shipped model: what differs from TrainConfig's defaults
+    "paper": {"timesteps": 800_000},
+    "vehicle": {"timesteps": 400_000, "masked": True, **KICKSTART},
+}
 
 
 class TrainConfig(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
+    variant: Literal["paper", "vehicle"] = "vehicle"  # the MDP (planning.mdp): the default is the car's
     timesteps: int = Field(800_000, ge=1)
     seed: int = 0
     envs: int = Field(4, ge=1)  # parallel environments (in-process: deterministic)
@@ -82,6 +95,15 @@ class TrainConfig(BaseModel):
     pretrain_epsilon: float = Field(0.3, ge=0.0, le=1.0)  # chance of a random action in the labelling rollout
     pretrain_epochs: int = Field(30, ge=1)
 
+    @classmethod
+    def recipe(cls, variant: str = "vehicle", **overrides) -> "TrainConfig":
+        """The config of ``variant``'s shipped model (``RECIPES``), with ``overrides``."""
+        return cls(**{"variant": variant, **RECIPES[variant], **overrides})
+
+    def environment(self) -> dict:
+        """The training environment's config: ``env_config`` in the chosen variant."""
+        return {**self.env_config, "variant": self.variant}
+
 
 @dataclass(frozen=True)
 class TrainResult:
@@ -94,8 +116,9 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     torch.set_num_threads(1)  # tiny networks: threads only add overhead and nondeterminism
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": config.env_config})
-    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=config.eval_envs, seed=10_000 + config.seed, env_kwargs={"config": config.env_config})
+    env_config = config.environment()
+    vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": env_config})
+    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=config.eval_envs, seed=10_000 + config.seed, env_kwargs={"config": env_config})
     if config.normalize_reward:
         from stable_baselines3.common.vec_env import VecNormalize
 
@@ -122,9 +145,10 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     if best.exists():
         model = algo.load(best, device="cpu")
     model.save(out)
-    final = evaluate(ppo_policy(model), episodes=config.final_episodes, seed=0)
+    final = evaluate(ppo_policy(model), episodes=config.final_episodes, seed=0, config={"variant": config.variant})
     card = {
-        "config": config.model_dump(),
+        "variant": config.variant,
+        "config": {**config.model_dump(), "env_config": env_config},
         "seed": config.seed,
         "timesteps": config.timesteps,
         "wall_time_s": round(wall, 1),
@@ -170,7 +194,7 @@ def _greedy_rollout(config: TrainConfig) -> tuple[np.ndarray, np.ndarray, np.nda
     """Whole episodes of the training distribution, each step labelled with greedy's action
     and its return-to-go; the rollout takes a random action with ``pretrain_epsilon`` so
     the clone also sees the states a mistake leads to."""
-    env = environment(config.env_config)
+    env = environment(config.environment())
     rng = np.random.default_rng(config.seed)
     observations, labels, returns = [], [], []
     obs, _ = env.reset(seed=20_000 + config.seed)

@@ -21,12 +21,12 @@ import numpy as np
 import sumolib
 
 from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.simulation.vehicles import EGO_SIZE, SIZES
 
 GOAL_MARGIN = 40.0  # [m] of route beyond the goal (run.goal_margin)
-SIZES = {"car": ("passenger", 4.5, 1.8, 1.5), "van": ("delivery", 5.8, 2.1, 2.6)}  # the shipped scenes': vClass, l, w, h [m]
 TYPES = {kind: f'vClass="{c}" length="{l:g}" width="{w:g}" height="{h:g}"' for kind, (c, l, w, h) in SIZES.items()}
 LENGTHS = {kind: size[1] for kind, size in SIZES.items()}
-EGO_TYPE = '<vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>'
+EGO_TYPE = '<vType id="ego_car" vClass="{}" length="{:g}" width="{:g}" height="{:g}" maxSpeed="20"/>'.format(*EGO_SIZE)
 LANE_WORDS = {"same": 0, "left": 1, "right": -1}
 
 
@@ -40,6 +40,7 @@ class Traffic:
     lane: int  # lanes left of the ego's (negative: right)
     gap: float  # [m] its front ahead of the ego's front (negative: behind)
     speed: float  # [m/s] the most it drives
+    keep_right: float | None = None  # SUMO's lcKeepRight and lcSpeedGain for it (None: SUMO's defaults, 1)
 
     @staticmethod
     def parse(spec: str) -> "Traffic":
@@ -141,8 +142,10 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
         raise AuthoringError(f"--length {length:g}: the route has {total - depart - GOAL_MARGIN:.0f} m to drive "
                              f"(it needs {GOAL_MARGIN:g} m beyond the goal); give a shorter --length or another --from")
     body = [EGO_TYPE]
-    for kind, top in sorted({(t.type, t.speed) for t in traffic}):
-        body.append(f'<vType id="{kind}_{top:g}" {TYPES[kind]} maxSpeed="{top:g}" speedDev="0" sigma="0.2"/>')
+    for kind, top, urge in sorted({(t.type, t.speed, t.keep_right or 0.0) for t in traffic}):
+        changes = f' lcKeepRight="{urge:g}" lcSpeedGain="{urge:g}"' if urge else ""
+        body.append(f'<vType id="{_type_id(kind, top, urge)}" {TYPES[kind]} maxSpeed="{top:g}" speedDev="0" '
+                    f'sigma="0.2"{changes}/>')
     body.append(f'<route id="ego_route" edges="{" ".join(e.getID() for e in route)}"/>')
     params = '<param key="ladfn.ego" value="true"/>'
     if length is not None:
@@ -159,7 +162,7 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
         if not LENGTHS[t.type] <= pos <= first.getLength():
             raise AuthoringError(f"traffic {k + 1} ({t.type}, gap {t.gap:+g} m): its front would start at {pos:.0f} m "
                                  f"of edge {first.getID()}, which is {first.getLength():.0f} m long")
-        body.append(f'<vehicle id="{t.type}{k}" type="{t.type}_{t.speed:g}" route="ego_route" depart="0" '
+        body.append(f'<vehicle id="{t.type}{k}" type="{_type_id(t.type, t.speed, t.keep_right or 0.0)}" route="ego_route" depart="0" '
                     f'departPos="{pos:g}" departLane="{where}" departSpeed="0"/>')
     out = Path(out)
     routes = out.with_name(out.name.removesuffix(".sumocfg") + ".rou.xml")
@@ -176,6 +179,10 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
                    f"        <route-files value={rel(routes)}/>\n{additional}"
                    "    </input>\n    <time>\n        <step-length value=\"0.1\"/>\n    </time>\n</configuration>\n")
     return routes
+
+
+def _type_id(kind: str, top: float, urge: float) -> str:
+    return f"{kind}_{top:g}" + (f"_lc{urge:g}" if urge else "")
 
 
 def read_net(path: Path):

@@ -11,6 +11,12 @@ import math
 from dataclasses import dataclass
 
 
+# The shipped scenes' vehicle types, one table for the scenario writer and the planner's
+# MDP: SUMO vClass, length, width, height [m].
+SIZES = {"car": ("passenger", 4.5, 1.8, 1.5), "van": ("delivery", 5.8, 2.1, 2.6)}
+EGO_SIZE = ("passenger", 4.6, 1.9, 1.5)  # the ego's vType ``ego_car``
+
+
 @dataclass(frozen=True)
 class VehicleBox:
     """One vehicle at one tick, in the world frame."""

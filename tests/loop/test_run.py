@@ -57,6 +57,17 @@ def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, 
     np.testing.assert_allclose(est[0], np.eye(4), atol=1e-9)
 
 
+def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual(short_scene, tmp_path):
+    m = _run(short_scene, tmp_path / "oracle", "--method", "ladfn", "--odometry", "oracle")
+    times, gt = read_tum(tmp_path / "oracle" / "gt.tum")
+    _, est = read_tum(tmp_path / "oracle" / "est.tum")
+    np.testing.assert_allclose(est, gt, atol=1e-6)  # TUM's printed precision
+    assert m["odometry"] == "oracle" and m["avg_drift_m"] < 1e-6 and m["end_reason"] == "goal"
+    # the car starts one 3.5 m lane to the right and the planner heads left, for the buildings:
+    # box to box, never closer than a lane less the two half-widths (1.7 m), less a little for the start
+    assert 1.4 < m["min_gap_m"] < 30.0
+
+
 def test_same_seed_twice_gives_identical_metrics(short_scene, tmp_path):
     first = _run(short_scene, tmp_path / "a", "--method", "stanley", "--filter", "--seed", "4")
     second = _run(short_scene, tmp_path / "b", "--method", "stanley", "--filter", "--seed", "4")

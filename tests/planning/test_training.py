@@ -12,6 +12,7 @@ import torch
 from sb3_contrib import MaskablePPO
 from stable_baselines3 import PPO
 
+from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 from ladfn_sumo.planning.planner import Planner, PlannerConfig
@@ -30,16 +31,20 @@ def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
     assert card["evaluation"]["episodes"] == 10 and 0.0 <= card["evaluation"]["success_rate"] <= 1.0
     assert card["pretrain"]["states"] >= 200 and 0.0 <= card["pretrain"]["agreement"] <= 1.0
     model = load_model(result.model_path)
-    assert type(model) is algorithm and model.observation_space.shape == (14,)
+    assert type(model) is algorithm and model.observation_space.shape == (17,)
+    assert card["variant"] == "vehicle" and card["config"]["env_config"]["variant"] == "vehicle"
     assert not (tmp_path / ".tiny_best").exists()  # the checkpoint folder is cleaned up
 
     planner = Planner(PlannerConfig(model=result.model_path))
     assert planner.masked == masked
     wall = PlannerState(0.0, 0.0, 0.0, 5.25, -5.25, np.array([[4.0, y, 0.0] for y in (-2.0, -1.0, 0.0, 1.0, 2.0)]))
     if masked:  # an untrained policy still never picks an action the mask forbids
-        safe = mdp.safe_actions(wall, RewardConfig())
+        safe = mdp.safe_actions(wall, RewardConfig(), planner.dynamics)
         assert not safe.all() and safe[planner.action(wall)]
-    assert planner.plan(wall, 3).shape == (4, 2)
+    plan = planner.plan(wall, 3)
+    assert plan.waypoints.shape == (4, 2) and plan.speeds.shape == (3,)
+    with pytest.raises(ConfigError, match="tiny.json: the model was trained on the vehicle MDP, not the paper one"):
+        Planner(PlannerConfig(model=result.model_path, variant="paper"))
 
 
 def _agreement(model, episodes: int) -> float:

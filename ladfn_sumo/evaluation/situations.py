@@ -1,0 +1,145 @@
+"""A seeded family of short traffic situations for judging planners in the closed loop.
+
+Situation ``k`` of family seed ``S`` is drawn from ``numpy.random.default_rng([S, k])``
+alone, so any one can be rebuilt and rerun by itself. Each is an ordinary scenario
+folder: one road written as netconvert's plain XML and built with ``netconvert``
+(2-4 lanes of 3.5 m, straight or curved by up to 60 degrees over its length), a row of
+buildings on the left, the right, both sides or neither (SUMO polygons, so the planner
+has a reason to move sideways), and the ego with 1-3 cars and vans written by
+``simulation.authoring`` (``tools/make_scenario.py``'s code): ahead, beside and behind
+(fronts from 25 m behind to 35 m ahead of the ego's), in any lane, 4-11 m/s against
+the ego's 8 m/s cruise, everything from rest. About a third of the vehicles change
+lanes: they start in a lane left of the rightmost with SUMO's keep-right and speed-gain
+urges raised, so SUMO moves them right (across the ego's lane, often) as soon as there
+is room. The run is 60-100 m.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.simulation import authoring
+from ladfn_sumo.simulation.authoring import GOAL_MARGIN, Traffic
+
+LANE_WIDTH = 3.5  # [m]
+CRUISE = 8.0  # [m/s] the ego's
+LANE_CHANGERS = 0.35  # share of vehicles that change lanes (when not in the rightmost lane)
+SIDES = ("left", "right", "both", "none")
+
+
+@dataclass(frozen=True)
+class Situation:
+    name: str  # s<k>, zero-padded
+    seed: int  # the family's
+    index: int
+    lanes: int
+    curve_deg: float  # heading change over the road, + = left
+    run_length: float  # [m]
+    ego_lane: int  # lane index, 0 = rightmost
+    buildings: str  # one of SIDES
+    traffic: tuple[Traffic, ...]
+
+    def describe(self) -> str:
+        shape = "straight" if abs(self.curve_deg) < 1.0 else f"curve {self.curve_deg:+.0f} deg"
+        cars = ", ".join(f"{t.type} lane {t.lane:+d} gap {t.gap:+.0f} m {t.speed:g} m/s{' lc' if t.keep_right else ''}"
+                         for t in self.traffic)
+        return (f"{self.name}: {self.lanes} lanes, {shape}, {self.run_length:.0f} m, ego lane {self.ego_lane}, "
+                f"buildings {self.buildings}; {cars}")
+
+
+def draw(seed: int, index: int) -> Situation:
+    rng = np.random.default_rng([seed, index])
+    lanes = int(rng.integers(2, 5))
+    curve = 0.0 if rng.uniform() < 0.5 else float(rng.choice([-1, 1]) * rng.uniform(15.0, 60.0))
+    run_length = round(float(rng.uniform(60.0, 100.0)), 1)
+    ego_lane = int(rng.integers(lanes))
+    buildings = str(rng.choice(SIDES))
+    count = int(rng.integers(1, 4))
+    traffic: list[Traffic] = []
+    for _ in range(500):
+        if len(traffic) == count:
+            break
+        lane = int(rng.integers(lanes))
+        kind = str(rng.choice(["car", "van"]))
+        gap = round(float(rng.uniform(-25.0, 35.0)), 1)
+        speed = round(float(rng.uniform(4.0, 11.0)), 1)
+        changes = lane > 0 and rng.uniform() < LANE_CHANGERS
+        taken = [(ego_lane, 0.0)] + [(ego_lane + t.lane, t.gap) for t in traffic]
+        if all(lane != other or abs(gap - at) >= 9.0 for other, at in taken):
+            traffic.append(Traffic(kind, lane - ego_lane, gap, speed, keep_right=10.0 if changes else None))
+    return Situation(f"s{index:03d}", seed, index, lanes, round(curve, 1), run_length, ego_lane, buildings,
+                     tuple(traffic))
+
+
+def write(situation: Situation, folder: Path, netconvert: str) -> Path:
+    """The situation's files in ``folder``; returns its .sumocfg."""
+    folder.mkdir(parents=True, exist_ok=True)
+    name = situation.name
+    length = situation.run_length + GOAL_MARGIN + 60.0  # the start (<= 35 m in) and the margin beyond the goal
+    centre = _centre_line(length, situation.curve_deg)
+    shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in centre)
+    (folder / f"{name}.nod.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<nodes>\n'
+        f'    <node id="a" x="{centre[0, 0]:.2f}" y="{centre[0, 1]:.2f}"/>\n'
+        f'    <node id="b" x="{centre[-1, 0]:.2f}" y="{centre[-1, 1]:.2f}"/>\n</nodes>\n')
+    (folder / f"{name}.edg.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<edges>\n'
+        f'    <edge id="road" from="a" to="b" numLanes="{situation.lanes}" speed="13.89" width="{LANE_WIDTH}" '
+        f'spreadType="center" shape="{shape}"/>\n</edges>\n')
+    net = folder / f"{name}.net.xml"
+    done = subprocess.run([netconvert, "-n", str(folder / f"{name}.nod.xml"), "-e", str(folder / f"{name}.edg.xml"),
+                           "-o", str(net), "--offset.disable-normalization", "true", "--no-turnarounds", "true",
+                           "--no-warnings", "true"], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise LadfnError(f"netconvert failed on {folder}: {done.stderr.strip().splitlines()[-1:]}")
+    poly = folder / f"{name}.poly.xml"
+    poly.write_text(_buildings(centre, situation, np.random.default_rng([situation.seed, situation.index, 1])))
+    sumocfg = folder / f"{name}.sumocfg"
+    route = list(authoring.read_net(net).getEdges())
+    authoring.write_scenario(sumocfg, net, [poly], route, situation.run_length, list(situation.traffic), CRUISE,
+                             situation.ego_lane)
+    return sumocfg
+
+
+def _centre_line(length: float, curve_deg: float, step: float = 2.0) -> np.ndarray:
+    """The road's centre: straight along x, or an arc turning ``curve_deg`` over ``length``."""
+    s = np.linspace(0.0, length, int(length / step) + 1)
+    turn = math.radians(curve_deg)
+    if abs(turn) < 1e-6:
+        return np.column_stack([s, np.zeros_like(s)])
+    radius = length / turn
+    heading = s / radius
+    return np.column_stack([radius * np.sin(heading), radius * (1.0 - np.cos(heading))])
+
+
+def _buildings(centre: np.ndarray, situation: Situation, rng: np.random.Generator) -> str:
+    """Rows of buildings 3-8 m beyond the road's edge on the chosen side(s)."""
+    half = 0.5 * situation.lanes * LANE_WIDTH
+    sides = {"left": (1,), "right": (-1,), "both": (1, -1), "none": ()}[situation.buildings]
+    seg = np.diff(centre, axis=0)
+    s = np.r_[0.0, np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))]
+    heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+    lines = []
+    for side in sides:
+        setback = float(rng.uniform(3.0, 8.0))
+        at = float(rng.uniform(0.0, 6.0))
+        while at < s[-1] - 12.0:
+            size, depth = float(rng.uniform(10.0, 16.0)), float(rng.uniform(8.0, 12.0))
+            corners = []
+            for along, out in ((at, half + setback), (at + size, half + setback),
+                               (at + size, half + setback + depth), (at, half + setback + depth)):
+                k = min(int(np.searchsorted(s, along)), len(heading) - 1)
+                x, y = np.interp(along, s, centre[:, 0]), np.interp(along, s, centre[:, 1])
+                corners.append((x - side * out * math.sin(heading[k]), y + side * out * math.cos(heading[k])))
+            points = " ".join(f"{x:.2f},{y:.2f}" for x, y in corners)
+            lines.append(f'    <poly id="b{len(lines)}" type="building" color="0.55,0.55,0.6" fill="1" layer="1" '
+                         f'shape="{points}"><param key="height" value="{rng.uniform(8.0, 20.0):.1f}"/></poly>\n')
+            at += size + float(rng.uniform(2.0, 6.0))
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by ladfn_sumo.evaluation.situations -->\n'
+            "<additional>\n" + "".join(lines) + "</additional>\n")
