@@ -201,7 +201,8 @@ class ClosedLoop:
             (xv, yv), = frame.to_frenet(p[None, :2])
             if abs(xv - x_e) < 60.0:
                 cars.append((xv - x_e, yv, v.speed * pc.step_duration, v.length, v.width))
-        state = PlannerState(0.0, float(y_e), float(y_c), section.edge_left, section.edge_right,
+        state = PlannerState(0.0, float(y_e), float(y_c), section.edge_left - pc.edge_clearance,
+                             section.edge_right + pc.edge_clearance,
                              np.array(cars, dtype=float).reshape(-1, 5), true.speed * pc.step_duration)
         plan = self.planner.plan(state)
         waypoints = trackable_waypoints(plan.waypoints, self.planner.smoothing, pc.max_lateral_slope)

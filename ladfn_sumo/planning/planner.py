@@ -54,6 +54,9 @@ class PlannerConfig(BaseModel):
     # are followable already: the smoothing would shift them 0.18 m at the 95th percentile) and 10 for paper
     smoothing: float | None = Field(None, ge=0.0)
     max_lateral_slope: float = Field(0.2, gt=0.0)  # [m sideways per m forward] (1.6 m/s at 8 m/s)
+    # [m] the loop shows the planner each road edge this much nearer: room for the estimate's error, which
+    # the MDP's 1 m edge margin (the true centre) does not leave (README, The closed loop)
+    edge_clearance: float = Field(0.5, ge=0.0)
 
 
 @dataclass(frozen=True)

@@ -37,7 +37,8 @@ def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
 
     planner = Planner(PlannerConfig(model=result.model_path))
     assert planner.masked == masked
-    wall = PlannerState(0.0, 0.0, 0.0, 5.25, -5.25, np.array([[4.0, y, 0.0] for y in (-2.0, -1.0, 0.0, 1.0, 2.0)]))
+    # a van at rest 9 m ahead (centre to centre) of an ego at 8 m/s in its lane: the fast actions hit it
+    wall = PlannerState(0.0, 0.0, 0.0, 5.25, -5.25, np.array([[9.0, 0.0, 0.0, 5.8, 2.1]]), 3.2)
     if masked:  # an untrained policy still never picks an action the mask forbids
         safe = mdp.safe_actions(wall, RewardConfig(), planner.dynamics)
         assert not safe.all() and safe[planner.action(wall)]
@@ -47,10 +48,10 @@ def test_train_writes_the_best_model_and_its_card(tmp_path, masked, algorithm):
         Planner(PlannerConfig(model=result.model_path, variant="paper"))
 
 
-def _agreement(model, episodes: int) -> float:
+def _agreement(model, episodes: int, variant: str) -> float:
     """How often the model's deterministic action is greedy's, along greedy's own episodes
     from the evaluation's default states (not the training distribution's)."""
-    env = environment()
+    env = environment({"variant": variant})
     same = total = 0
     for seed in range(episodes):
         obs, _ = env.reset(seed=seed)
@@ -65,12 +66,14 @@ def _agreement(model, episodes: int) -> float:
 
 
 def test_the_kickstart_clones_the_greedy_lookahead_deterministically():
-    config = TrainConfig(pretrain_states=3000, net=NET)
-    models = [PPO("MlpPolicy", environment(config.env_config), seed=0, device="cpu", policy_kwargs={"net_arch": list(NET)})
-              for _ in range(2)]
-    before = _agreement(models[0], 100)
+    """On the paper's MDP, where 3 000 states suffice (the vehicle MDP's greedy depends on the
+    ego's speed too: the shipped model's clone of 100 000 states agrees on 88.9 %, its card)."""
+    config = TrainConfig(variant="paper", pretrain_states=3000, net=NET)
+    models = [PPO("MlpPolicy", environment(config.environment()), seed=0, device="cpu",
+                  policy_kwargs={"net_arch": list(NET)}) for _ in range(2)]
+    before = _agreement(models[0], 100, "paper")
     cloned = [pretrain(model, config) for model in models][0]
-    after = _agreement(models[0], 100)
+    after = _agreement(models[0], 100, "paper")
     # measured: 0.24 untrained (it mostly picks greedy's most common action), 0.91 cloned
     assert before < 0.5 and after > 0.8 and cloned["agreement"] > 0.6
     for a, b in zip(models[0].policy.parameters(), models[1].policy.parameters()):
