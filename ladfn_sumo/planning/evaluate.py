@@ -50,16 +50,30 @@ def random_policy(seed: int) -> Policy:
     return lambda state, obs, env: int(rng.integers(len(mdp.ACTIONS)))
 
 
-def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynamics: Dynamics) -> int:
+def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynamics: Dynamics,
+        stop_steps: int = 0) -> int:
     """The model's deterministic action; a MaskablePPO model sees the state's safe actions
-    (``mdp.safe_actions``). Evaluation and the runtime planner both act through this."""
-    if isinstance(model, MaskablePPO):
-        return int(model.predict(obs, deterministic=True, action_masks=mdp.safe_actions(state, config, dynamics))[0])
-    return int(model.predict(obs, deterministic=True)[0])
+    (``mdp.safe_actions``) and, with ``stop_steps`` > 0, only those after which it can still
+    brake clear (``mdp.stoppable``): its preferred action is checked, and masked out and the
+    next asked for while it fails (the same choice as masking every failing action first,
+    at a fraction of the cost); when none passes, the one-step mask alone decides.
+    Evaluation and the runtime planner both act through this."""
+    if not isinstance(model, MaskablePPO):
+        return int(model.predict(obs, deterministic=True)[0])
+    mask = mdp.safe_actions(state, config, dynamics)
+    first = None
+    while mask.any():
+        action = int(model.predict(obs, deterministic=True, action_masks=mask)[0])
+        first = action if first is None else first
+        if not stop_steps or mdp.stoppable(state, action, config, dynamics, stop_steps):
+            return action
+        mask[action] = False
+    return first
 
 
-def ppo_policy(model) -> Policy:
-    return lambda state, obs, env: act(model, obs, state, env.unwrapped.reward_config, env.unwrapped.dynamics)
+def ppo_policy(model, stop_steps: int = 0) -> Policy:
+    return lambda state, obs, env: act(model, obs, state, env.unwrapped.reward_config, env.unwrapped.dynamics,
+                                       stop_steps)
 
 
 @dataclass(frozen=True)

@@ -68,6 +68,7 @@ A_Y = (-2.0, -1.0, 0.0, 1.0, 2.0)  # [m] lateral waypoint offsets (paper)
 ACTIONS = tuple((ax, ay) for ax in A_X for ay in A_Y)  # 20 discrete actions
 ACTION_TABLE = np.asarray(ACTIONS)  # (20, 2)
 EVERY_ACTION = np.arange(len(ACTIONS))
+BRAKE = ACTIONS.index((A_X[0], 0.0))  # the slowest straight waypoint: the stop check's action
 VARIANTS = ("paper", "vehicle")
 CAR = SIZES["car"][1:3]  # [m] length, width of a vehicle given without its size
 
@@ -238,6 +239,19 @@ def safe_actions(state: PlannerState, config: RewardConfig, dynamics: Dynamics,
     moved = moved if moved is not None else motions(state, EVERY_ACTION, dynamics)
     safe = _on_road(state, moved.y, config) & ~_collides(moved, config, dynamics)
     return safe if safe.any() else np.ones(len(ACTIONS), dtype=bool)
+
+
+def stoppable(state: PlannerState, action: int, config: RewardConfig, dynamics: Dynamics, steps: int) -> bool:
+    """Whether braking (``BRAKE``, the slowest straight waypoint) for ``steps`` steps after
+    ``action`` stays clear of the traffic: what the one-step test cannot see, that a car
+    with a lag must start braking before the last step (the runtime planner's shield)."""
+    after = transition(state, action, dynamics)
+    for _ in range(steps):
+        braking = motions(after, [BRAKE], dynamics)
+        if _collides(braking, config, dynamics)[0]:
+            return False
+        after = braking.state(after, 0)
+    return True
 
 
 TERMS = ("feature", "traffic", "progress", "lateral", "collision", "departure")

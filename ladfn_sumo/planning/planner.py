@@ -57,6 +57,8 @@ class PlannerConfig(BaseModel):
     # [m] the loop shows the planner each road edge this much nearer: room for the estimate's error, which
     # the MDP's 1 m edge margin (the true centre) does not leave (README, The closed loop)
     edge_clearance: float = Field(0.5, ge=0.0)
+    # a masked model's shield: only actions after which braking for this many steps stays clear (mdp.safe_actions)
+    stop_steps: int = Field(3, ge=0)
 
 
 @dataclass(frozen=True)
@@ -125,7 +127,7 @@ class Planner:
         if self.config.policy == "keep-lane":
             return keep_lane_action(state, self.reward_config, self.cruise)
         obs = encode(state, self.config.slots, k, self.duration, self.config.variant)
-        return act(self.model, obs, state, self.reward_config, self.dynamics)
+        return act(self.model, obs, state, self.reward_config, self.dynamics, self.config.stop_steps)
 
     def plan(self, state: PlannerState, n: int | None = None) -> Plan:
         """The next n steps (default ``horizon``) from ``state``."""

@@ -177,6 +177,8 @@ def test_the_shipped_planner_drives_the_traffic_scenes_to_the_goal(tmp_path, sce
 @pytest.mark.parametrize("tool, args, expected", [
     ("train_planner.py", ["--timesteps", "0"], "--timesteps 0"),
     ("eval_planner.py", ["--model", "no_such_model.zip"], "no_such_model.zip: no such model file"),
+    ("eval_planner.py", ["--closed-loop", "--policies", "bogus"], "--policies bogus: not one of PPO"),
+    ("eval_planner.py", ["--closed-loop", "--count", "0"], "--count 0"),
     ("preview_world.py", ["no_such.sumocfg"], "no_such.sumocfg"),
     ("reproduce_paper.py", ["--jobs", "0"], "--jobs 0"),
     ("reproduce_paper.py", ["--address", "10.0.0.1:6379"], "--address is for --backend ray"),
