@@ -72,6 +72,9 @@ def mdp_tables(args) -> None:
             model = load_model(path)
             name = "shipped" if path in (DEFAULT_MODEL, PAPER_MODEL) else path.stem
             policies[f"{type(model).__name__} ({name})"] = ppo_policy(model)
+            if variant == "vehicle" and type(model).__name__ == "MaskablePPO":  # as the runtime planner acts
+                steps = PlannerConfig().stop_steps
+                policies[f"{type(model).__name__} ({name}), with the planner's stop check"] = ppo_policy(model, steps)
         policies.update({"keep-lane": keep_lane, "greedy one-step": greedy, "random": random_policy(0)})
         print(f"\nthe {variant} MDP: {args.episodes} seeded initial states (seeds 0..{args.episodes - 1})\n")
         print("| policy | success % | mean return | " + " | ".join(TERMS) + " |")

@@ -56,7 +56,8 @@ def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynam
     (``mdp.safe_actions``) and, with ``stop_steps`` > 0, only those after which it can still
     brake clear (``mdp.stoppable``): its preferred action is checked, and masked out and the
     next asked for while it fails (the same choice as masking every failing action first,
-    at a fraction of the cost); when none passes, the one-step mask alone decides.
+    at a fraction of the cost); when none passes, it brakes if that step is safe, and
+    otherwise the one-step mask alone decides.
     Evaluation and the runtime planner both act through this."""
     if not isinstance(model, MaskablePPO):
         return int(model.predict(obs, deterministic=True)[0])
@@ -68,7 +69,7 @@ def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynam
         if not stop_steps or mdp.stoppable(state, action, config, dynamics, stop_steps):
             return action
         mask[action] = False
-    return first
+    return mdp.BRAKE if mdp.safe_actions(state, config, dynamics)[mdp.BRAKE] else first
 
 
 def ppo_policy(model, stop_steps: int = 0) -> Policy:

@@ -242,16 +242,22 @@ def safe_actions(state: PlannerState, config: RewardConfig, dynamics: Dynamics,
 
 
 def stoppable(state: PlannerState, action: int, config: RewardConfig, dynamics: Dynamics, steps: int) -> bool:
-    """Whether braking (``BRAKE``, the slowest straight waypoint) for ``steps`` steps after
-    ``action`` stays clear of the traffic: what the one-step test cannot see, that a car
-    with a lag must start braking before the last step (the runtime planner's shield)."""
-    after = transition(state, action, dynamics)
-    for _ in range(steps):
-        braking = motions(after, [BRAKE], dynamics)
-        if _collides(braking, config, dynamics)[0]:
-            return False
-        after = braking.state(after, 0)
-    return True
+    """Whether, after ``action``, braking to the slowest waypoint for ``steps`` steps stays
+    clear of the traffic, straight on or still moving sideways as the action did (so a
+    swerve past a vehicle counts as a way out): what the one-step test cannot see, that a
+    car with a lag must start braking before the last step (the runtime planner's shield)."""
+    first = transition(state, action, dynamics)
+    for escape in sorted({BRAKE, ACTIONS.index((A_X[0], ACTIONS[action][1]))}):
+        after, clear = first, True
+        for _ in range(steps):
+            braking = motions(after, [escape], dynamics)
+            if _collides(braking, config, dynamics)[0]:
+                clear = False
+                break
+            after = braking.state(after, 0)
+        if clear:
+            return True
+    return False
 
 
 TERMS = ("feature", "traffic", "progress", "lateral", "collision", "departure")

@@ -58,7 +58,7 @@ class PlannerConfig(BaseModel):
     # the MDP's 1 m edge margin (the true centre) does not leave (README, The closed loop)
     edge_clearance: float = Field(0.5, ge=0.0)
     # a masked model's shield: only actions after which braking for this many steps stays clear (mdp.safe_actions)
-    stop_steps: int = Field(3, ge=0)
+    stop_steps: int = Field(4, ge=0)
 
 
 @dataclass(frozen=True)
