@@ -5,7 +5,8 @@ alone, so any one can be rebuilt and rerun by itself. Each is an ordinary scenar
 folder: one road written as netconvert's plain XML and built with ``netconvert``
 (2-4 lanes of 3.5 m, straight or curved by up to 60 degrees over its length), a row of
 buildings on the left, the right, both sides or neither (SUMO polygons, so the planner
-has a reason to move sideways), and the ego with 1-3 cars and vans written by
+has a reason to move sideways; the world's procedural dressing adds its own further
+out), and the ego with 1-3 cars and vans written by
 ``simulation.authoring`` (``tools/make_scenario.py``'s code): ahead, beside and behind
 (fronts from 25 m behind to 35 m ahead of the ego's), in any lane, 4-11 m/s against
 the ego's 8 m/s cruise, everything from rest. About a third of the vehicles change
