@@ -89,9 +89,9 @@ def main(argv=None) -> None:
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
     all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share)
     todo = [job for job in all_jobs if not sweep.done(job, args.out)]
-    workers = f"{args.jobs} workers" if args.backend == "local" else \
+    where = f"{args.jobs} workers" if args.backend == "local" else \
         f"Ray, {args.jobs or 'as many as the cluster takes'} at a time"
-    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {workers}")
+    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {where}")
     start, failed, finished = time.perf_counter(), [], []
     with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()) as bar:
         task = bar.add_task("runs", total=len(todo))
