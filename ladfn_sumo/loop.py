@@ -31,7 +31,7 @@ from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.errors import ScenarioError
-from ladfn_sumo.evaluation.metrics import drift_metrics, drift_over_time, path_length
+from ladfn_sumo.evaluation.metrics import after_start, drift_metrics, drift_over_time, path_length
 from ladfn_sumo.geometry import boxes_overlap, invert, planar_pose, transform_points, voxel_keys, voxel_pick, yaw_of
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
@@ -285,6 +285,9 @@ class _Recorder:
         cfg = loop.config
         gt, est = np.asarray(self.gt), np.asarray(self.est)
         metrics = drift_metrics(gt, est).as_dict()
+        later = after_start(gt, est, np.asarray(self.times))  # the route's drift, without the start ramp's
+        for key in ("avg_drift_m", "final_drift_m", "yaw_offset_deg", "distance_m"):
+            metrics[f"after_start_{key}"] = None if later is None else getattr(later, key)
         rate = _yaw_rates(gt, np.asarray(self.times))
         metrics.update({
             # how hard the true car turns [deg/s]: what the planner's path asks of the estimator
@@ -292,8 +295,8 @@ class _Recorder:
             "yaw_rate_max_deg_s": round(float(np.abs(rate).max()), 3) if len(rate) else 0.0,
             "collision": end_reason in ("collision", "collision_static"),
             "end_reason": end_reason,
-            "collided_with": hit,
-            "min_gap_m": round(min_gap, 3) if math.isfinite(min_gap) else None,  # true boxes, ego to traffic; None: none seen  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
+            "collided_with": hit,  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
+            "min_gap_m": round(min_gap, 3) if math.isfinite(min_gap) else None,  # true boxes, ego to traffic; None: none seen
             "world_overlaps": len(loop.sim.static.layout.overlaps),  # shapes drawn onto the road (world.overlaps)
             "method": cfg.run.method,
             "filter": cfg.run.filter,

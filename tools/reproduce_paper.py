@@ -16,7 +16,7 @@ and results.csv live on the driver's disk only. The nodes need the project's
 dependencies installed.
 
 Writes OUT/results.csv (a row a run), OUT/summary.md (mean +- std over seeds,
-LADFN/Stanley ratios) and OUT/comparison.png/.pdf.
+LADFN/Stanley ratios, paired ratios with bootstrap intervals) and OUT/comparison.png/.pdf.
 """
 
 from __future__ import annotations
@@ -117,7 +117,7 @@ def main(argv=None) -> None:
     rows = sweep.read_csv(args.out / "results.csv")
     summary = sweep.summarise(rows)
     ratio = sweep.ratios(summary)
-    (args.out / "summary.md").write_text(sweep.summary_markdown(summary, ratio))
+    (args.out / "summary.md").write_text(sweep.summary_markdown(summary, ratio) + "\n" + sweep.paired_markdown(rows))
     if rows:
         comparison_figure(args.out / "comparison.png", summary, [m for m in sweep.METHODS if m in args.methods],
                           args.ranges)

@@ -12,7 +12,12 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ladfn_sumo.geometry import yaw_of
+from ladfn_sumo.geometry import invert, yaw_of
+
+# [s] the start ramp: from rest the loop's car is within 5 % of its 8 m/s cruise after 4 s
+# (control.vehicle: +2.5 m/s^2 until 2.5 m/s short, then a 1 s lag), and the traffic
+# around it accelerates with it. Drift made in it is a start transient, not the route's.
+START_S = 4.0
 
 
 @dataclass(frozen=True)
@@ -37,6 +42,21 @@ def path_length(poses: np.ndarray) -> np.ndarray:
     """(n,) distance travelled up to each pose [m]."""
     steps = np.linalg.norm(np.diff(poses[:, :3, 3], axis=0), axis=1)
     return np.r_[0.0, np.cumsum(steps)]
+
+
+def reanchored(poses: np.ndarray, k: int) -> np.ndarray:
+    """(n - k, 4, 4) the poses from ``k`` on, relative to pose ``k``."""
+    return invert(poses[k]) @ poses[k:]
+
+
+def after_start(gt: np.ndarray, est: np.ndarray, times: np.ndarray, start: float = START_S) -> DriftMetrics | None:
+    """The drift the route makes after the start ramp: both trajectories re-anchored at
+    the first pose at or after ``start`` seconds (the error made before it, translation
+    and heading, removed); None when the run ends before it."""
+    later = np.flatnonzero(np.asarray(times) - times[0] >= start)
+    if len(later) < 2:
+        return None
+    return drift_metrics(reanchored(gt, int(later[0])), reanchored(est, int(later[0])))
 
 
 def drift_metrics(gt: np.ndarray, est: np.ndarray) -> DriftMetrics:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import json
 import traceback
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,9 +27,13 @@ METHODS = {  # label -> (method, filter)
     "LADFN + F": ("ladfn", True),
 }
 RANGES = (45.0, 50.0, 55.0)
-METRICS = ("avg_drift_m", "final_drift_m", "yaw_offset_deg")
+METRICS = ("avg_drift_m", "final_drift_m", "yaw_offset_deg", "after_start_final_drift_m")
 COLUMNS = ("scene", "label", "method", "filter", "lidar_range_m", "seed", "odometry", "avg_drift_m", "final_drift_m",
-           "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "end_reason", "duration_s")
+           "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "end_reason", "duration_s",
+           "after_start_avg_drift_m", "after_start_final_drift_m")
+FLOATS = ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s",
+          "after_start_avg_drift_m", "after_start_final_drift_m")
+RESAMPLES = 4000  # bootstrap resamples of the paired ratios (seeded: the same rows give the same interval)
 
 
 @dataclass(frozen=True)
@@ -107,8 +112,8 @@ def read_csv(path: Path) -> list[dict]:
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     for row in rows:
-        for key in ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s"):
-            row[key] = float(row[key])
+        for key in FLOATS:  # empty: not measured (an after-start figure of a run that ended in its start)
+            row[key] = float(row[key]) if row.get(key) not in (None, "") else float("nan")
         row["seed"] = int(row["seed"])
         row["collision"] = str(row["collision"]).lower() == "true"
         row["filter"] = str(row["filter"]).lower() == "true"
@@ -122,7 +127,10 @@ def summarise(rows: list[dict]) -> dict:
         groups.setdefault((row["scene"], row["label"], float(row["lidar_range_m"])), []).append(row)
     summary = {}
     for key, members in groups.items():
-        cell = {m: (float(np.mean([r[m] for r in members])), float(np.std([r[m] for r in members]))) for m in METRICS}
+        with warnings.catch_warnings():  # a metric no member has is nan, silently
+            warnings.simplefilter("ignore", RuntimeWarning)
+            cell = {m: (float(np.nanmean([r.get(m, np.nan) for r in members])),
+                        float(np.nanstd([r.get(m, np.nan) for r in members]))) for m in METRICS}
         cell["collisions"] = sum(bool(r["collision"]) for r in members)
         cell["runs"] = len(members)
         summary[key] = cell
@@ -144,12 +152,78 @@ def ratios(summary: dict) -> dict:
     return out
 
 
+def paired_log_ratios(rows: list[dict], metric: str = "avg_drift_m") -> dict[tuple, list[float]]:
+    """{(scene, pair): [log(Stanley / LADFN) of each pair of runs on identical input]}:
+    the same scene, LIDAR range, seed and odometry, one run each method (unfiltered with
+    unfiltered, + F with + F). Pairs with a value missing are left out."""
+    runs = {(r["scene"], r["label"], float(r["lidar_range_m"]), int(r["seed"]), r["odometry"]): r for r in rows}
+    out: dict[tuple, list[float]] = {}
+    for (scene, label, rng, seed, odometry), ladfn in sorted(runs.items()):
+        if not label.startswith("LADFN"):
+            continue
+        base = runs.get((scene, label.replace("LADFN", "Vanilla Stanley"), rng, seed, odometry))
+        values = (float(base.get(metric, np.nan)), float(ladfn.get(metric, np.nan))) if base else (np.nan, np.nan)
+        if np.all(np.isfinite(values)):
+            pair = "+F" if label.endswith("+ F") else "no filter"
+            out.setdefault((scene, pair), []).append(float(np.log(max(values[0], 1e-9) / max(values[1], 1e-9))))
+    return out
+
+
+def bootstrap_ratio(units: list[list[float]], resamples: int = RESAMPLES, seed: int = 0) -> tuple[float, float, float]:
+    """(ratio, low, high): the geometric mean of the paired ratios in ``units`` (lists of
+    log ratios) and its 95 % percentile-bootstrap interval, resampling whole units with
+    replacement (scipy.stats.bootstrap): a unit is a pair within a scene, or a scene of a
+    family (its pairs are not independent of each other)."""
+    from scipy.stats import bootstrap
+
+    units = [np.asarray(u, dtype=float) for u in units if len(u)]
+    if not units:
+        return (float("nan"),) * 3
+    estimate = float(np.exp(np.concatenate(units).mean()))
+    if len(units) < 2:
+        return estimate, float("nan"), float("nan")
+
+    def statistic(index: np.ndarray) -> float:
+        return float(np.concatenate([units[int(k)] for k in index]).mean())
+
+    result = bootstrap((np.arange(len(units)),), statistic, vectorized=False, n_resamples=resamples,
+                       method="percentile", random_state=np.random.default_rng(seed))
+    return estimate, float(np.exp(result.confidence_interval.low)), float(np.exp(result.confidence_interval.high))
+
+
+def paired_markdown(rows: list[dict]) -> str:
+    """The paired ratios per scene (units: pairs) and over all scenes (units: scenes)."""
+    lines = ["Paired ratios Stanley / LADFN on identical input (scene, range, seed), geometric mean over the pairs, "
+             "with a 95 % bootstrap interval (per scene: resampling pairs; all scenes: resampling scenes).", "",
+             "| scene | pair | pairs | avg drift | final drift | after-start final drift |", "|---|---|---|---|---|---|"]
+    by_metric = {m: paired_log_ratios(rows, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
+    keys = sorted(by_metric["avg_drift_m"], key=lambda k: (k[1] == "+F", k[0]))  # unfiltered first
+
+    def cell(units: list[list[float]]) -> str:
+        ratio, low, high = bootstrap_ratio(units)
+        if not np.isfinite(ratio):
+            return "—"
+        return f"{ratio:.2f}x [{low:.2f}, {high:.2f}]" if np.isfinite(low) else f"{ratio:.2f}x"
+
+    for scene, pair in keys:
+        values = [cell([[v] for v in by_metric[m].get((scene, pair), [])]) for m in by_metric]
+        lines.append(f"| {scene} | {pair} | {len(by_metric['avg_drift_m'][(scene, pair)])} | " + " | ".join(values) + " |")
+    for pair in ("no filter", "+F"):
+        scenes = [k for k in keys if k[1] == pair]
+        if len(scenes) > 1:
+            values = [cell([by_metric[m].get(k, []) for k in scenes]) for m in by_metric]
+            count = sum(len(by_metric["avg_drift_m"][k]) for k in scenes)
+            lines.append(f"| all {len(scenes)} scenes | {pair} | {count} | " + " | ".join(values) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def summary_markdown(summary: dict, ratio: dict) -> str:
-    lines = ["| scene | method | LIDAR range | avg drift [m] | final drift [m] | yaw offset [deg] | collisions |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| scene | method | LIDAR range | avg drift [m] | final drift [m] | yaw offset [deg] "
+             "| final drift after the start [m] | collisions |",
+             "|---|---|---|---|---|---|---|---|"]
     for key in sorted(summary, key=lambda k: (k[0], list(METHODS).index(k[1]), k[2])):
         cell = summary[key]
-        values = " | ".join(f"{cell[m][0]:.2f} ± {cell[m][1]:.2f}" for m in METRICS)
+        values = " | ".join(f"{cell[m][0]:.2f} ± {cell[m][1]:.2f}" if np.isfinite(cell[m][0]) else "—" for m in METRICS)
         lines.append(f"| {key[0]} | {key[1]} | {key[2]:g} m | {values} | {cell['collisions']}/{cell['runs']} |")
     lines += ["", "| scene | LIDAR range | pair | Stanley / LADFN avg drift | Stanley / LADFN final drift |", "|---|---|---|---|---|"]
     for (scene, rng, pair) in sorted(ratio):

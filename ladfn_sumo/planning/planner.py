@@ -50,9 +50,10 @@ class PlannerConfig(BaseModel):
     step_duration: float = Field(0.4, gt=0.0)  # [s] one planner step, as trained
     cruise_speed: float = Field(8.0, gt=0.0)  # [m/s], as trained
     # The loop follows the waypoints through control.spline.trackable_waypoints:
-    # lam of the smoothing spline of Y over X (0: as planned); None: the variant's, 0 for vehicle (its plans
-    # are followable already: the smoothing would shift them 0.18 m at the 95th percentile) and 10 for paper
-    smoothing: float | None = Field(None, ge=0.0)
+    # lam of the smoothing spline of Y over X (0: as planned). 10 for both variants: single vehicle plans
+    # hardly need it (it shifts them 0.18 m at the 95th percentile), but replanning every second on a noisy
+    # estimate does (unsmoothed, scene 2 seed 1 turned at 73-95 deg/s and failed; README, The closed loop)
+    smoothing: float = Field(10.0, ge=0.0)
     max_lateral_slope: float = Field(0.2, gt=0.0)  # [m sideways per m forward] (1.6 m/s at 8 m/s)
     # [m] the loop shows the planner each road edge this much nearer: room for the estimate's error, which
     # the MDP's 1 m edge margin (the true centre) does not leave (README, The closed loop)
@@ -97,9 +98,7 @@ class Planner:
     @property
     def smoothing(self) -> float:
         """The lam the loop smooths this planner's waypoints with (``PlannerConfig.smoothing``)."""
-        if self.config.smoothing is not None:
-            return self.config.smoothing
-        return 0.0 if self.config.variant == "vehicle" else 10.0
+        return self.config.smoothing
 
     @property
     def masked(self) -> bool:

@@ -10,7 +10,7 @@ from evo.core import metrics as evo_metrics
 from evo.core.trajectory import Plane
 from evo.tools import file_interface
 
-from ladfn_sumo.evaluation.metrics import drift_metrics, path_length
+from ladfn_sumo.evaluation.metrics import after_start, drift_metrics, path_length
 from ladfn_sumo.evaluation.outputs import read_tum, tum_text, write_atomic
 from ladfn_sumo.geometry import planar_pose
 
@@ -75,3 +75,21 @@ def test_path_length_and_mismatched_lengths():
     assert path_length(_line(5, 2.0))[-1] == pytest.approx(8.0)
     with pytest.raises(ValueError, match="differ in length"):
         drift_metrics(_line(5), _line(4))
+
+
+def test_after_start_removes_the_error_made_in_the_start():
+    # the estimate loses 0.5 m and 2 degrees in the first second, then tracks the motion exactly:
+    # the paper's metrics carry that error through the run, the after-start metrics see none
+    times = np.arange(100) * 0.1
+    gt = np.stack([planar_pose(0.8 * k, 0.0, 0.0) for k in range(100)])
+    start = planar_pose(0.0, 0.5, math.radians(2.0))
+    est = np.stack([start @ g if k >= 10 else planar_pose(0.8 * k, 0.05 * k, math.radians(0.2 * k))
+                    for k, g in enumerate(gt)])
+    assert drift_metrics(gt, est).final_drift_m > 2.0
+    later = after_start(gt, est, times, start=1.0)
+    assert later.final_drift_m == pytest.approx(0.0, abs=1e-9) and later.yaw_offset_deg == pytest.approx(0.0, abs=1e-9)
+    assert later.distance_m == pytest.approx(0.8 * 89)
+    # drift after the start counts from there: an extra 1 m sideways at the end is 1 m
+    est[-1, 1, 3] += 1.0
+    assert after_start(gt, est, times, start=1.0).final_drift_m == pytest.approx(1.0, rel=1e-2)
+    assert after_start(gt, est, times, start=20.0) is None

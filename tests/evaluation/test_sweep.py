@@ -8,6 +8,7 @@ import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from conftest import ROOT, routes, straight_network, write_sumocfg
@@ -141,3 +142,18 @@ def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path
     resumed = subprocess.run(command, capture_output=True, text=True)
     assert resumed.returncode == 0 and "2 runs, 1 already done, 1 to run" in resumed.stdout, resumed.stderr[-2000:]
     assert len(list(out.rglob("metrics.json"))) == 2
+
+
+def test_paired_ratios_and_their_bootstrap_interval():
+    rows = _rows()  # one scene: Stanley + F 2, 4, 3 m against LADFN + F 1 m, seed by seed
+    logs = sweep.paired_log_ratios(rows)[("sceneX", "+F")]
+    assert np.exp(logs) == pytest.approx([2.0, 4.0, 3.0])
+    ratio, low, high = sweep.bootstrap_ratio([[v] for v in logs])
+    assert ratio == pytest.approx(24 ** (1 / 3)) and 2.0 <= low < ratio < high <= 4.0
+    assert sweep.bootstrap_ratio([[v] for v in logs]) == (ratio, low, high)  # seeded
+    # a family: scenes are the units; one scene where LADFN always loses pulls the interval below 1
+    family = [[np.log(2.0)] * 3, [np.log(1.5)] * 3, [np.log(0.5)] * 3]
+    ratio, low, high = sweep.bootstrap_ratio(family)
+    assert ratio == pytest.approx(1.5 ** (1 / 3)) and low < 1.0 < high
+    table = sweep.paired_markdown(rows)
+    assert "| sceneX | +F | 3 | 2.88x [" in table
