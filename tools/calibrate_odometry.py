@@ -15,6 +15,9 @@ constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration`
   (e) traffic + F: the same, vehicle points filtered out ("+F")
   (d', e')     the same two vans on the poor stretch, unfiltered and filtered
   (a*, b*)     as (a, b) with the facades 8 m closer (10-12 m from the road centre)
+  (f, g)       the rich stretch with a lane change to the left 40 m in, 3.5 m sideways
+               over 30 m (yaw rate up to 9 deg/s) or over 15 m (up to 35 deg/s, what the
+               closed loop's planner asks at worst): does rotation cost the estimator?
 
 Each stretch and seed is driven once; its sweeps are kept and registered by every
 estimator in the same process, so all see the same input and the same machine load.
@@ -40,16 +43,18 @@ import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-STRETCHES = {
-    "(a) rich, lane centre": ("rich", 0.0, False),
-    "(b) rich, hugging the feature side": ("rich", 3.5, False),
-    "(c) poor: ground, sparse trees": ("poor", 0.0, False),
-    "(d) rich + two vans within 10 m, unfiltered": ("traffic_rich", 0.0, False),
-    "(e) rich + two vans within 10 m, filtered (+F)": ("traffic_rich", 0.0, True),
-    "(d') poor + two vans within 10 m, unfiltered": ("traffic_poor", 0.0, False),
-    "(e') poor + two vans within 10 m, filtered (+F)": ("traffic_poor", 0.0, True),
-    "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False),
-    "(b*) the same, hugging the feature side": ("rich_near", 3.5, False),
+STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts))
+    "(a) rich, lane centre": ("rich", 0.0, False, ()),
+    "(b) rich, hugging the feature side": ("rich", 3.5, False, ()),
+    "(c) poor: ground, sparse trees": ("poor", 0.0, False, ()),
+    "(d) rich + two vans within 10 m, unfiltered": ("traffic_rich", 0.0, False, ()),
+    "(e) rich + two vans within 10 m, filtered (+F)": ("traffic_rich", 0.0, True, ()),
+    "(d') poor + two vans within 10 m, unfiltered": ("traffic_poor", 0.0, False, ()),
+    "(e') poor + two vans within 10 m, filtered (+F)": ("traffic_poor", 0.0, True, ()),
+    "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False, ()),
+    "(b*) the same, hugging the feature side": ("rich_near", 3.5, False, ()),
+    "(f) rich, a lane change over 30 m": ("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
+    "(g) rich, a lane change over 15 m": ("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
 }
 COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
 
@@ -85,9 +90,10 @@ def one_drive(job: tuple[str, int, dict, float, int]) -> list[tuple[str, str, in
     from ladfn_sumo.world.world import CastingConfig
 
     stretch, seed, named, ramp, threads = job
-    scene, lateral, filtered = STRETCHES[stretch]
+    scene, lateral, filtered, shifts = STRETCHES[stretch]
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
-                                 filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads))
+                                 filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
+                                 shifts=shifts)
     rows = []
     for name, (backend, settings) in named.items():
         run = replay(recording, OdometryConfig(backend=backend, threads=threads,

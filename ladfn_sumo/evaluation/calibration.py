@@ -71,16 +71,18 @@ def record_open_loop(
     lidar: LidarConfig | None = None,
     ramp: float = 2.0,
     casting: CastingConfig | None = None,
+    shifts: tuple[tuple[float, float, float], ...] = (),
 ) -> Recording:
     """Drive ``distance`` metres (default: the ego's run length) along Y = ``lateral``
     (default: the ego's start lane), from rest to the scenario's cruise speed in ``ramp``
-    seconds, and keep every sweep."""
+    seconds, with ``shifts`` (``ScriptedEgo.shifts``: lane changes), and keep every sweep."""
     scenario = load_scenario(scenario_path)
     lidar = lidar or LidarConfig()
     with CoSimulation(scenario, seed, lidar=lidar, casting=casting) as sim:
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
-        ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp)
+        ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp,
+                         tuple(shifts))
         dt = sim.step_length
         length = distance or scenario.run_length or 100.0
         ticks = int(round((length / scenario.cruise_speed + 0.5 * ramp) / dt))

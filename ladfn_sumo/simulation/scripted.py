@@ -1,5 +1,6 @@
 """A scripted ego: along a fixed lateral line of the route frame, from rest to a constant
-speed (constant acceleration over ``ramp`` seconds), then at that speed.
+speed (constant acceleration over ``ramp`` seconds), then at that speed; optionally with
+lane changes at fixed places (a raised-cosine shift of the line, heading along it).
 
 Used where the ego's path must not depend on any estimate: the sensor preview, the
 benchmarks and the odometry calibration. Starting from rest matters for odometry: a
@@ -9,6 +10,7 @@ car does either.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,6 +25,9 @@ class ScriptedEgo:
     lateral: float  # [m] Y held throughout (left positive)
     speed: float  # [m/s] after the ramp
     ramp: float = 0.0  # [s] from rest to ``speed``; 0: at speed from the start
+    # lane changes: (where [m driven], by [m, left positive], over [m]) - Y moves by ``by`` along a
+    # raised cosine over ``over`` metres starting ``where`` metres after the start (slope <= by * pi / 2 / over)
+    shifts: tuple[tuple[float, float, float], ...] = ()
 
     def travelled(self, t: float) -> float:
         """Distance [m] driven t seconds after the start."""
@@ -32,6 +37,17 @@ class ScriptedEgo:
 
     def pose(self, t: float) -> tuple[float, float, float]:
         """(x, y, yaw) of the ego's box centre at time t [s] after the start."""
-        s = self.s0 + self.travelled(t)
-        x, y = self.frame.to_world(np.array([[s, self.lateral]]))[0]
-        return float(x), float(y), float(self.frame.heading(s)[0])
+        driven = self.travelled(t)
+        s = self.s0 + driven
+        lateral, slope = self.offset(driven)
+        x, y = self.frame.to_world(np.array([[s, lateral]]))[0]
+        return float(x), float(y), float(self.frame.heading(s)[0]) + math.atan(slope)
+
+    def offset(self, driven: float) -> tuple[float, float]:
+        """Y [m] and dY/ds after ``driven`` metres (the lane changes' raised cosines)."""
+        lateral, slope = self.lateral, 0.0
+        for where, by, over in self.shifts:
+            u = min(max((driven - where) / over, 0.0), 1.0)
+            lateral += 0.5 * by * (1.0 - math.cos(math.pi * u))
+            slope += 0.5 * by * math.pi / over * math.sin(math.pi * u) if 0.0 < u < 1.0 else 0.0
+        return lateral, slope

@@ -107,3 +107,25 @@ def test_route_frame_of_the_curved_scene_agrees_with_shapely():
                             shapely.get_y(shapely.line_interpolate_point(line, frenet[:, 0]))])
     assert np.all(np.sign(np.einsum("ij,ij->i", xy - foot, left)) == np.sign(frenet[:, 1]))
     assert np.allclose(frame.to_frenet(frame.to_world(frenet)), frenet, atol=1e-9)
+
+
+def test_a_scripted_lane_change_moves_by_its_offset_with_the_heading_of_its_path():
+    """ScriptedEgo.shifts: Y moves by ``by`` over ``over`` metres; the heading is the
+    path's own (checked by finite differences of the positions), straight before and after."""
+    import math
+
+    import numpy as np
+
+    from ladfn_sumo.simulation.network import load_network, route_frame
+    from ladfn_sumo.simulation.scripted import ScriptedEgo
+
+    scenario = load_scenario(SCENE3)
+    frame = route_frame(load_network(scenario.net_file), scenario.ego_route, scenario.net_file)
+    ego = ScriptedEgo(frame, 20.0, 0.0, 8.0, ramp=2.0, shifts=((40.0, 3.5, 15.0),))
+    assert ego.offset(39.0) == (0.0, 0.0) and ego.offset(56.0) == (3.5, 0.0)
+    assert max(ego.offset(d)[1] for d in np.linspace(40, 55, 301)) == pytest.approx(3.5 * math.pi / 2 / 15, rel=1e-4)
+    t = np.arange(0.0, 12.0, 0.01)
+    poses = np.array([ego.pose(k) for k in t])
+    direction = np.arctan2(np.diff(poses[:, 1]), np.diff(poses[:, 0]))[300:]  # once moving
+    assert np.allclose(direction, 0.5 * (poses[300:-1, 2] + poses[301:, 2]), atol=1e-3)  # the ends: a curvature step
+    assert poses[-1, 2] == pytest.approx(frame.heading(np.array([20.0 + ego.travelled(t[-1])]))[0])
