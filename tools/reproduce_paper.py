@@ -5,6 +5,7 @@ Stanley + F, LADFN, LADFN + F} x LIDAR ranges {45, 50, 55} m x seeds.
     python tools/reproduce_paper.py                 # the full default sweep -> results/paper/
     python tools/reproduce_paper.py --quick         # scene 3 (or --scenes), Stanley + F and LADFN + F, 45 m, 1 seed
     python tools/reproduce_paper.py --jobs 2 --seeds 3 --odometry loam kiss
+    python tools/reproduce_paper.py --scenes scenarios/family0 --out results/family0   # a generated family
     python tools/reproduce_paper.py --backend ray   # the same runs as Ray tasks (pip install ray)
     python tools/reproduce_paper.py --backend ray --address HEAD:6379   # on a cluster (or set RAY_ADDRESS)
 
@@ -37,7 +38,8 @@ from ladfn_sumo.evaluation.plots import comparison_figure  # noqa: E402
 
 def parse(argv=None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--scenes", nargs="+", type=Path, default=None, help="default: scenarios/scene1..5")
+    parser.add_argument("--scenes", nargs="+", type=Path, default=None,
+                        help=".sumocfg files or folders of them (e.g. a generated family); default: scenarios/scene1..5")
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--ranges", nargs="+", type=float, default=list(sweep.RANGES))
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
@@ -55,7 +57,7 @@ def parse(argv=None) -> argparse.Namespace:
     if args.quick:
         args.scenes = args.scenes or [ROOT / "scenarios" / "scene3.sumocfg"]
         args.methods, args.ranges, args.seeds = ["Vanilla Stanley + F", "LADFN + F"], [45.0], 1
-    args.scenes = args.scenes or sorted((ROOT / "scenarios").glob("scene*.sumocfg"))
+    args.scenes = scene_files(args.scenes) if args.scenes else sorted((ROOT / "scenarios").glob("scene*.sumocfg"))
     if args.jobs is None:
         args.jobs = 2 if args.backend == "local" else 0
     if args.jobs < (1 if args.backend == "local" else 0):
@@ -63,6 +65,26 @@ def parse(argv=None) -> argparse.Namespace:
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
     return args
+
+
+def scene_files(paths: list[Path]) -> list[Path]:
+    """The .sumocfg files named, a folder standing for every .sumocfg under it."""
+    files = []
+    for path in paths:
+        if path.is_dir():
+            found = sorted(path.rglob("*.sumocfg"))
+            if not found:
+                fail(f"--scenes {path}: no .sumocfg files in this folder (generate some with tools/generate_scenes.py)")
+            files += found
+        elif path.suffix == ".sumocfg" and path.is_file():
+            files.append(path)
+        else:
+            fail(f"--scenes {path}: not a .sumocfg file or a folder of them")
+    names = [f.stem for f in files]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        fail(f"--scenes: two scenes named {twice[0]} (results are kept by scene name); rename one")
+    return files
 
 
 def execute_ray(todo, out: Path, jobs: int, address: str | None, report) -> None:

@@ -18,13 +18,12 @@ is room. The run is 60-100 m.
 from __future__ import annotations
 
 import math
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.evaluation.scenes import centre_line, write_road
 from ladfn_sumo.simulation import authoring
 from ladfn_sumo.simulation.authoring import GOAL_MARGIN, Traffic
 
@@ -83,22 +82,8 @@ def write(situation: Situation, folder: Path, netconvert: str) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     name = situation.name
     length = situation.run_length + GOAL_MARGIN + 60.0  # the start (<= 35 m in) and the margin beyond the goal
-    centre = _centre_line(length, situation.curve_deg)
-    shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in centre)
-    (folder / f"{name}.nod.xml").write_text(
-        '<?xml version="1.0" encoding="UTF-8"?>\n<nodes>\n'
-        f'    <node id="a" x="{centre[0, 0]:.2f}" y="{centre[0, 1]:.2f}"/>\n'
-        f'    <node id="b" x="{centre[-1, 0]:.2f}" y="{centre[-1, 1]:.2f}"/>\n</nodes>\n')
-    (folder / f"{name}.edg.xml").write_text(
-        '<?xml version="1.0" encoding="UTF-8"?>\n<edges>\n'
-        f'    <edge id="road" from="a" to="b" numLanes="{situation.lanes}" speed="13.89" width="{LANE_WIDTH}" '
-        f'spreadType="center" shape="{shape}"/>\n</edges>\n')
-    net = folder / f"{name}.net.xml"
-    done = subprocess.run([netconvert, "-n", str(folder / f"{name}.nod.xml"), "-e", str(folder / f"{name}.edg.xml"),
-                           "-o", str(net), "--offset.disable-normalization", "true", "--no-turnarounds", "true",
-                           "--no-warnings", "true"], capture_output=True, text=True)
-    if done.returncode != 0:
-        raise LadfnError(f"netconvert failed on {folder}: {done.stderr.strip().splitlines()[-1:]}")
+    centre = centre_line(length, situation.curve_deg)
+    net = write_road(folder, name, centre, situation.lanes, netconvert)
     poly = folder / f"{name}.poly.xml"
     poly.write_text(_buildings(centre, situation, np.random.default_rng([situation.seed, situation.index, 1])))
     sumocfg = folder / f"{name}.sumocfg"
@@ -106,17 +91,6 @@ def write(situation: Situation, folder: Path, netconvert: str) -> Path:
     authoring.write_scenario(sumocfg, net, [poly], route, situation.run_length, list(situation.traffic), CRUISE,
                              situation.ego_lane)
     return sumocfg
-
-
-def _centre_line(length: float, curve_deg: float, step: float = 2.0) -> np.ndarray:
-    """The road's centre: straight along x, or an arc turning ``curve_deg`` over ``length``."""
-    s = np.linspace(0.0, length, int(length / step) + 1)
-    turn = math.radians(curve_deg)
-    if abs(turn) < 1e-6:
-        return np.column_stack([s, np.zeros_like(s)])
-    radius = length / turn
-    heading = s / radius
-    return np.column_stack([radius * np.sin(heading), radius * (1.0 - np.cos(heading))])
 
 
 def _buildings(centre: np.ndarray, situation: Situation, rng: np.random.Generator) -> str:

@@ -131,12 +131,15 @@ def start_lane(edge, lane: int | None = None) -> int:
 
 
 def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: list, length: float | None,
-                   traffic: list[Traffic], speed: float, lane: int | None = None) -> Path:
-    """``out`` (.sumocfg) and its routes beside it (``<stem>.rou.xml``); returns the routes' path."""
+                   traffic: list[Traffic], speed: float, lane: int | None = None, depart: float | None = None,
+                   comment: str = "") -> Path:
+    """``out`` (.sumocfg) and its routes beside it (``<stem>.rou.xml``); returns the routes' path.
+    ``depart``: the ego's front along its first edge [m] (default: room for everything behind it);
+    ``comment``: a line for the routes file's header."""
     first = route[0]
     lanes, ego_lane = car_lanes(first), start_lane(first, lane)
     behind = max([LENGTHS[t.type] - t.gap for t in traffic] + [0.0])
-    depart = max(10.0, 5.0 + behind)  # the ego's front; room for everything behind it
+    depart = max(10.0, 5.0 + behind) if depart is None else depart  # the ego's front
     total = sum(e.getLength() for e in route)
     if length is not None and depart + length + GOAL_MARGIN > total:
         raise AuthoringError(f"--length {length:g}: the route has {total - depart - GOAL_MARGIN:.0f} m to drive "
@@ -171,7 +174,8 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
     def rel(*paths) -> str:  # paths in a .sumocfg are relative to it
         return saxutils.quoteattr(",".join(os.path.relpath(Path(p).resolve(), out.parent.resolve()) for p in paths))
 
-    routes.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by tools/make_scenario.py -->\n<routes>\n'
+    note = f": {saxutils.escape(comment).replace('--', '-')}" if comment else ""
+    routes.write_text(f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by tools/make_scenario.py{note} -->\n<routes>\n'
                       + "".join(f"    {line}\n" for line in body) + "</routes>\n")
     additional = f"        <additional-files value={rel(*poly_files)}/>\n" if poly_files else ""
     out.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<configuration>\n    <input>\n'

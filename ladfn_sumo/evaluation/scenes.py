@@ -1,0 +1,298 @@
+"""Scenes built by written rules: the paper's five (§VI-B) and a seeded family drawn
+from the same rules (``tools/generate_scenes.py``).
+
+A scene is one road (netconvert's plain XML, built with ``netconvert``), the world along
+it as SUMO polygons and POIs, and the ego with its traffic written by
+``simulation.authoring`` (``tools/make_scenario.py``'s code). What stands where follows
+``RULES`` (the README's table) and ``check`` refuses a layout that breaks them, so the
+five scenes and every generated one are held to the same rules:
+
+- the road: 3-4 lanes of 3.5 m, straight or one bend; the ego starts from rest in a
+  middle lane, so it can move towards either side;
+- along it, blocks: *rich* blocks of buildings with detailed facades on one side at a
+  facade distance inside ``RULES.rich_facade`` of the road centre, and *poor* stretches
+  between them (ground and trees far apart on both sides); the side opposite a rich
+  block is poor too, so where the ego drives decides what it sees; the first rich block
+  starts within the first 60 % of the run;
+- traffic (dynamic scenes): up to two vans at the ego's cruise speed with SUMO's speed
+  deviation 0, in the lanes next to the ego's, within a few metres of it, at least one
+  on the side of the first rich block (between the ego and the features, occluding
+  them even when filtered). SUMO drives them. Everything starts from rest together.
+
+Scene ``k`` of family seed ``S`` is drawn from ``numpy.random.default_rng([S, k])`` alone.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ladfn_sumo.errors import LadfnError
+from ladfn_sumo.simulation import authoring
+from ladfn_sumo.simulation.authoring import GOAL_MARGIN, Traffic
+
+LANE_WIDTH = 3.5  # [m]
+CRUISE = 8.0  # [m/s] the ego's, and the accompanying vans'
+LEAD_IN = 30.0  # [m] of road before the ego's start (room for traffic behind it)
+
+
+@dataclass(frozen=True)
+class Rules:
+    """The design rules every scene follows (README, Scenes: the table)."""
+
+    run_length: tuple[float, float] = (100.0, 500.0)  # [m] the paper's 100-500 m
+    lanes: tuple[int, int] = (3, 4)
+    curve_deg: tuple[float, float] = (20.0, 60.0)  # |heading change| of a curved road
+    rich_facade: tuple[float, float] = (18.0, 20.0)  # [m] facade distance from the road centre
+    rich_length: tuple[float, float] = (60.0, 120.0)  # [m] a rich block
+    poor_length: tuple[float, float] = (60.0, 160.0)  # [m] a poor stretch between rich blocks
+    poor_trees: tuple[float, float] = (14.0, 18.0)  # [m] trees of poor stretches, from the road centre
+    poor_tree_spacing: tuple[float, float] = (30.0, 45.0)  # [m] along the road, each side
+    vans: tuple[int, int] = (1, 2)  # in a dynamic scene
+    van_gap: tuple[float, float] = (-4.0, 10.0)  # [m] a van's front ahead of the ego's front
+
+
+RULES = Rules()
+
+
+@dataclass(frozen=True)
+class Block:
+    kind: str  # "rich" or "poor"
+    start: float  # [m] along the road from the ego's start
+    length: float  # [m]
+    side: int = 0  # rich: +1 left, -1 right (0 for poor)
+    facade: float = 0.0  # [m] rich: the facades' distance from the road centre
+
+    @property
+    def end(self) -> float:
+        return self.start + self.length
+
+
+@dataclass(frozen=True)
+class SceneLayout:
+    name: str
+    lanes: int
+    curve_deg: float  # heading change over the run, + = left; 0 straight
+    run_length: float  # [m]
+    ego_lane: int  # 0 = rightmost
+    blocks: tuple[Block, ...]
+    traffic: tuple[Traffic, ...] = ()
+    seed: int = 0  # of the world's details (building sizes, tree positions): default_rng([seed, index, 1])
+    index: int = 0
+    note: str = ""
+
+    def describe(self) -> str:
+        shape = "straight" if abs(self.curve_deg) < 1.0 else f"bend {self.curve_deg:+.0f} deg"
+        blocks = ", ".join(f"{b.kind} {b.start:.0f}-{b.end:.0f} m" + (f" {'left' if b.side > 0 else 'right'} "
+                                                                      f"{b.facade:.0f} m" if b.kind == "rich" else "")
+                           for b in self.blocks)
+        vans = "; ".join(f"{t.type} lane {t.lane:+d} gap {t.gap:+.1f} m {t.speed:g} m/s" for t in self.traffic)
+        return (f"{self.name}: {self.lanes} lanes, {shape}, {self.run_length:.0f} m, ego lane {self.ego_lane}; "
+                f"{blocks}; {vans or 'static'}")
+
+
+def check(layout: SceneLayout, rules: Rules = RULES) -> list[str]:
+    """The rules ``layout`` breaks (empty: it follows them all)."""
+    broken = []
+
+    def inside(value, band, what):
+        if not band[0] - 1e-9 <= value <= band[1] + 1e-9:
+            broken.append(f"{what} {value:g} outside {band[0]:g}-{band[1]:g}")
+
+    inside(layout.run_length, rules.run_length, "run length")
+    inside(layout.lanes, rules.lanes, "lanes")
+    if abs(layout.curve_deg) >= 1.0:
+        inside(abs(layout.curve_deg), rules.curve_deg, "bend")
+    if not 0 < layout.ego_lane < layout.lanes - 1:
+        broken.append(f"ego lane {layout.ego_lane} is not a middle lane of {layout.lanes}")
+    at = 0.0
+    for k, block in enumerate(layout.blocks):
+        if abs(block.start - at) > 1e-6:
+            broken.append(f"block {k} starts at {block.start:g} m, not where the last ended ({at:g} m)")
+        at = block.end
+        last = k == len(layout.blocks) - 1  # the last block may be cut by the goal
+        if block.kind == "rich":
+            if block.side not in (-1, 1):
+                broken.append(f"rich block {k}: side {block.side}, not +1 (left) or -1 (right)")
+            inside(block.facade, rules.rich_facade, f"rich block {k}: facade distance")
+            if not last:
+                inside(block.length, rules.rich_length, f"rich block {k}: length")
+        elif block.kind == "poor":
+            if not last:
+                inside(block.length, rules.poor_length, f"poor block {k}: length")
+        else:
+            broken.append(f"block {k}: kind {block.kind!r}, not rich or poor")
+        if k and block.kind == layout.blocks[k - 1].kind == "rich" and block.side == layout.blocks[k - 1].side:
+            broken.append(f"blocks {k - 1} and {k}: two rich blocks on one side with no poor stretch between")
+    rich = [b for b in layout.blocks if b.kind == "rich"]
+    if not rich or rich[0].start > 0.6 * layout.run_length + 1e-6:
+        broken.append("no rich block starts within the first 60 % of the run")
+    if at < layout.run_length:
+        broken.append(f"the blocks end at {at:g} m, before the goal ({layout.run_length:g} m)")
+    if layout.traffic:
+        inside(len(layout.traffic), rules.vans, "vans")
+        rich = next((b for b in layout.blocks if b.kind == "rich"), None)
+        for t in layout.traffic:
+            if t.type != "van" or abs(t.lane) != 1 or abs(t.speed - CRUISE) > 1e-9 or t.keep_right:
+                broken.append(f"traffic {t}: not a van at the cruise speed in a lane next to the ego's")
+            inside(t.gap, rules.van_gap, "van gap")
+        if rich is not None and not any(t.lane == rich.side for t in layout.traffic):
+            broken.append("no van between the ego and the first rich block")
+        lanes = [t.lane for t in layout.traffic]
+        if len(set(lanes)) < len(lanes) and abs(layout.traffic[0].gap - layout.traffic[1].gap) < 9.0:
+            broken.append("two vans in one lane less than 9 m apart")
+    return broken
+
+
+def draw(seed: int, index: int, rules: Rules = RULES) -> SceneLayout:
+    """Scene ``index`` of the family ``seed``: everything from ``default_rng([seed, index])``."""
+    rng = np.random.default_rng([seed, index])
+    lanes = int(rng.integers(rules.lanes[0], rules.lanes[1] + 1))
+    ego_lane = int(rng.integers(1, lanes - 1))
+    curve = 0.0 if rng.uniform() < 0.5 else float(rng.choice([-1, 1]) * rng.uniform(*rules.curve_deg))
+    run_length = float(rng.uniform(*rules.run_length))
+    blocks: list[Block] = []
+    at, side = 0.0, int(rng.choice([-1, 1]))
+    first_poor = min(rules.poor_length[1], 0.6 * run_length)  # a rich block starts within 60 % of the run
+    kind = "rich" if rng.uniform() < 0.5 or first_poor < rules.poor_length[0] else "poor"
+    while at < run_length:
+        if kind == "poor" and not blocks:
+            blocks.append(Block("poor", 0.0, round(float(rng.uniform(rules.poor_length[0], first_poor)), 1)))
+            kind = "rich"
+        elif kind == "rich":
+            length = float(rng.uniform(*rules.rich_length))
+            blocks.append(Block("rich", round(at, 1), round(length, 1), side, round(float(rng.uniform(*rules.rich_facade)), 1)))
+            side = side if rng.uniform() < 0.5 else -side  # the next rich block: the same side or the other
+            kind = "poor"
+        else:
+            length = float(rng.uniform(*rules.poor_length))
+            blocks.append(Block("poor", round(at, 1), round(length, 1)))
+            kind = "rich"
+        at = blocks[-1].end
+    traffic: list[Traffic] = []
+    if rng.uniform() < 0.6:  # dynamic
+        rich = next((b for b in blocks if b.kind == "rich"), None)
+        first = rich.side if rich else int(rng.choice([-1, 1]))
+        traffic.append(Traffic("van", first, round(float(rng.uniform(*rules.van_gap)), 1), CRUISE))
+        if rng.uniform() < 0.5:
+            traffic.append(Traffic("van", -first, round(float(rng.uniform(*rules.van_gap)), 1), CRUISE))
+    layout = SceneLayout(f"g{index:03d}", lanes, round(curve, 1), round(run_length, 1), ego_lane, tuple(blocks),
+                         tuple(traffic), seed, index)
+    broken = check(layout, rules)
+    if broken:  # the draw is the rules', so this is a bug, not bad input
+        raise AssertionError(f"{layout.name} of family seed {seed} breaks the rules: {'; '.join(broken)}")
+    return layout
+
+
+def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RULES) -> Path:
+    """The scene's files in ``folder`` (``<name>.nod/.edg/.net/.poly.xml``, ``.sumocfg``,
+    ``.rou.xml``); returns the .sumocfg. Refuses a layout that breaks the rules."""
+    broken = check(layout, rules)
+    if broken:
+        raise LadfnError(f"{layout.name}: breaks the scene rules: {'; '.join(broken)}")
+    folder.mkdir(parents=True, exist_ok=True)
+    name = layout.name
+    length = LEAD_IN + layout.run_length + GOAL_MARGIN + 10.0
+    centre = centre_line(length, layout.curve_deg * length / layout.run_length)
+    net = write_road(folder, name, centre, layout.lanes, netconvert)
+    rng = np.random.default_rng([layout.seed, layout.index, 1])
+    (folder / f"{name}.poly.xml").write_text(_world(centre, layout, rules, rng))
+    sumocfg = folder / f"{name}.sumocfg"
+    route = list(authoring.read_net(net).getEdges())
+    authoring.write_scenario(sumocfg, net, [folder / f"{name}.poly.xml"], route, layout.run_length,
+                             list(layout.traffic), CRUISE, layout.ego_lane, depart=LEAD_IN,
+                             comment=layout.describe() + (f" {layout.note}" if layout.note else ""))
+    return sumocfg
+
+
+def write_road(folder: Path, name: str, centre: np.ndarray, lanes: int, netconvert: str) -> Path:
+    """One edge along ``centre`` with ``lanes`` lanes of 3.5 m, built by netconvert."""
+    shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in centre)
+    (folder / f"{name}.nod.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<nodes>\n'
+        f'    <node id="a" x="{centre[0, 0]:.2f}" y="{centre[0, 1]:.2f}"/>\n'
+        f'    <node id="b" x="{centre[-1, 0]:.2f}" y="{centre[-1, 1]:.2f}"/>\n</nodes>\n')
+    (folder / f"{name}.edg.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<edges>\n'
+        f'    <edge id="road" from="a" to="b" numLanes="{lanes}" speed="13.89" width="{LANE_WIDTH}" '
+        f'spreadType="center" shape="{shape}"/>\n</edges>\n')
+    net = folder / f"{name}.net.xml"
+    done = subprocess.run([netconvert, "-n", str(folder / f"{name}.nod.xml"), "-e", str(folder / f"{name}.edg.xml"),
+                           "-o", str(net), "--offset.disable-normalization", "true", "--no-turnarounds", "true",
+                           "--no-warnings", "true"], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise LadfnError(f"netconvert failed on {folder}: {done.stderr.strip().splitlines()[-1:]}")
+    return net
+
+
+def centre_line(length: float, curve_deg: float, step: float = 2.0) -> np.ndarray:
+    """The road's centre: straight along x, or an arc turning ``curve_deg`` over ``length``."""
+    s = np.linspace(0.0, length, int(length / step) + 1)
+    turn = math.radians(curve_deg)
+    if abs(turn) < 1e-6:
+        return np.column_stack([s, np.zeros_like(s)])
+    radius = length / turn
+    heading = s / radius
+    return np.column_stack([radius * np.sin(heading), radius * (1.0 - np.cos(heading))])
+
+
+@dataclass
+class _Frame:
+    """Arc length along the centre line -> a point ``out`` metres to one side of it."""
+
+    centre: np.ndarray
+    s: np.ndarray = field(init=False)
+    heading: np.ndarray = field(init=False)
+
+    def __post_init__(self) -> None:
+        seg = np.diff(self.centre, axis=0)
+        self.s = np.r_[0.0, np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))]
+        self.heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+
+    def point(self, along: float, out: float) -> tuple[float, float]:
+        """``out`` > 0: left of the road."""
+        k = min(int(np.searchsorted(self.s, along)), len(self.heading) - 1)
+        x, y = np.interp(along, self.s, self.centre[:, 0]), np.interp(along, self.s, self.centre[:, 1])
+        return float(x - out * math.sin(self.heading[k])), float(y + out * math.cos(self.heading[k]))
+
+
+def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random.Generator) -> str:
+    """Rich blocks: a row of buildings along their side, facades at the block's distance
+    (each building's own within 1 m of it, inside the band); everywhere else, both sides:
+    trees far apart (poor). Arc lengths of the blocks count from the ego's start."""
+    frame = _Frame(centre)
+    lines: list[str] = []
+    end = frame.s[-1]
+
+    def rich_at(along: float, side: int) -> bool:
+        return any(b.kind == "rich" and b.side == side and b.start <= along - LEAD_IN < b.end for b in layout.blocks)
+
+    for block in layout.blocks:
+        if block.kind != "rich":
+            continue
+        at = LEAD_IN + block.start + float(rng.uniform(0.0, 3.0))
+        stop = min(LEAD_IN + block.end, end - 5.0)
+        while at < stop - 8.0:
+            frontage = min(float(rng.uniform(10.0, 18.0)), stop - at)
+            depth = float(rng.uniform(10.0, 14.0))
+            facade = float(np.clip(block.facade + rng.uniform(-1.0, 1.0), *rules.rich_facade))
+            front = np.linspace(at, at + frontage, max(2, int(frontage / 2.0) + 1))  # following a bend
+            corners = [frame.point(a, block.side * facade) for a in front]
+            corners += [frame.point(a, block.side * (facade + depth)) for a in front[::-1]]
+            points = " ".join(f"{x:.2f},{y:.2f}" for x, y in corners)
+            lines.append(f'    <poly id="b{len(lines)}" type="building" color="0.55,0.55,0.6" fill="1" layer="1" '
+                         f'shape="{points}"><param key="height" value="{rng.uniform(8.0, 22.0):.1f}"/></poly>\n')
+            at += frontage + float(rng.uniform(2.0, 5.0))
+    for side in (1, -1):
+        along = float(rng.uniform(0.0, rules.poor_tree_spacing[0]))
+        while along < end:
+            if not rich_at(along, side):
+                x, y = frame.point(along, side * float(rng.uniform(*rules.poor_trees)))
+                lines.append(f'    <poi id="t{len(lines)}" type="tree" color="0.1,0.5,0.1" x="{x:.2f}" y="{y:.2f}"/>\n')
+            along += float(rng.uniform(*rules.poor_tree_spacing))
+    return ('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by ladfn_sumo.evaluation.scenes: '
+            f'{layout.describe().replace("--", "-")} -->\n<additional>\n' + "".join(lines) + "</additional>\n")

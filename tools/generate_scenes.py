@@ -1,0 +1,69 @@
+#!/usr/bin/env python
+"""Generate a family of scenes from the scene rules (ladfn_sumo.evaluation.scenes):
+ordinary SUMO scenario folders, one a scene, to run with python -m ladfn_sumo.run or
+compare with tools/reproduce_paper.py --scenes DIR.
+
+    python tools/generate_scenes.py --seed 0 --count 20 --out scenarios/family0
+    python tools/reproduce_paper.py --scenes scenarios/family0 --jobs 2 --out results/family0
+
+Scene k of family seed S is drawn from numpy's default_rng([S, k]) alone: road (3-4
+lanes, straight or one bend), rich blocks (buildings, facades in the rules' band, one
+side at a time) and poor stretches, and for about 60 % of the scenes one or two vans
+accompanying the ego at its cruise speed. OUT/family.txt lists every scene's layout.
+An existing OUT is refused (a family is generated once); --overwrite replaces it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible  # noqa: E402
+
+
+def main(argv=None) -> None:
+    interruptible()
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seed", type=int, required=True, help="the family's seed")
+    parser.add_argument("--count", type=int, required=True, help="scenes to draw")
+    parser.add_argument("--out", type=Path, required=True, help="the folder to write (one sub-folder a scene)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    args = parser.parse_args(argv)
+    if args.count <= 0:
+        fail(f"--count {args.count}: give a positive number of scenes")
+    if args.out.exists() and not args.overwrite:
+        fail(f"--out {args.out}: exists; a family is generated once (pass --overwrite to replace it)")
+    from ladfn_sumo.evaluation import scenes
+    from ladfn_sumo.evaluation.benchmark import netconvert
+
+    tool = netconvert()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(dir=args.out.parent, prefix=f".{args.out.name}."))
+    try:
+        layouts = [scenes.draw(args.seed, k) for k in range(args.count)]
+        for layout in layouts:
+            scenes.write(layout, stage / layout.name, tool)
+        (stage / "family.txt").write_text(
+            f"family seed {args.seed}, {args.count} scenes (python tools/generate_scenes.py --seed {args.seed} "
+            f"--count {args.count})\n" + "".join(layout.describe() + "\n" for layout in layouts))
+        if args.out.exists():
+            shutil.rmtree(args.out)
+        stage.rename(args.out)  # all of it or nothing: an interrupted run leaves no half-written family
+    except KeyboardInterrupt:
+        interrupted("nothing was written")
+    except LadfnError as err:
+        fail(str(err))
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+    print(f"{args.count} scenes of family seed {args.seed} in {args.out} (layouts: {args.out / 'family.txt'}); "
+          f"run them with: python tools/reproduce_paper.py --scenes {args.out}")
+
+
+if __name__ == "__main__":
+    main()
