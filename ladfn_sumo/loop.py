@@ -39,6 +39,7 @@ from ladfn_sumo.odometry.filtering import drop_vehicles
 from ladfn_sumo.planning.mdp import PlannerState
 from ladfn_sumo.simulation.scenario import Scenario
 from ladfn_sumo.simulation.vehicles import VehicleBox
+from ladfn_sumo.world.labels import Label
 
 MAP_VOXEL = 0.3  # [m] the accumulated map's resolution
 MAP_EVERY = 5  # ticks between sweeps added to the map
@@ -58,6 +59,23 @@ class RunResult:
     layout: object = None
     ego_id: str = ""
     stage_ticks: dict[str, np.ndarray] = field(default_factory=dict)  # [s] per stage and tick; "tick": the whole
+    trace: dict[str, np.ndarray] = field(default_factory=dict)  # per tick, TRACE's columns (trace.csv)
+
+
+# trace.csv, a row a tick: what the car did, what it was told, what the estimator saw and made of it
+TRACE = {
+    "t": "[s]",
+    "s_m": "true distance along the route from the start [m]",
+    "y_m": "true lateral offset from the route's centre line [m], left positive",
+    "y_est_m": "the estimate's lateral offset [m]",
+    "speed_ms": "true speed [m/s]",
+    "target_ms": "commanded speed [m/s]",
+    "yaw_rate_deg_s": "true heading rate [deg/s]",
+    "xy_error_m": "|estimate - truth| in the ground plane [m]",
+    "yaw_error_deg": "estimated - true yaw [deg]",
+    "vehicle_share": "share of the sweep's returns on vehicles (before any filter)",
+    "gap_m": "smallest box-to-box gap to a vehicle [m] (empty: none)",
+}
 
 
 class ClosedLoop:
@@ -142,6 +160,9 @@ class ClosedLoop:
             edges = transform_points(world_sensor, scan.points[found.less_sharp])
             y_c = features.feature_centroid(frame.to_frenet(edges[:, :2])[:, 1], cfg.run.yc_scale) if len(edges) else 0.0
             record.add(t, self._truth, est, (true.x, true.y), est_box[:2], tick.traffic)
+            hits = len(tick.scan.label)
+            record.trace(speed_ms=true.speed, target_ms=target_speed,
+                         vehicle_share=float(np.count_nonzero(tick.scan.label == Label.VEHICLE)) / max(hits, 1))
             if record.count % MAP_EVERY == 1:
                 record.map_add(transform_points(world_sensor, scan.points))
             _lap(timing, "record", clock)
@@ -153,8 +174,9 @@ class ClosedLoop:
                 end_reason = "sumo: ego removed"
                 break
             mine = _footprint(true.x, true.y, true.yaw, box.length, box.width)
-            min_gap = min([min_gap] + [mine.distance(_footprint(v.x, v.y, v.yaw, v.length, v.width))
-                                       for v in tick.traffic])
+            gaps = [mine.distance(_footprint(v.x, v.y, v.yaw, v.length, v.width)) for v in tick.traffic]
+            min_gap = min([min_gap] + gaps)
+            record.trace(gap_m=min(gaps) if gaps else math.nan)
             crash = _collision((true.x, true.y, true.yaw, box.length, box.width), mine, tick.traffic, solid, obstacles)
             if crash is not None:
                 end_reason, hit = crash
@@ -242,6 +264,7 @@ class _Recorder:
     def __init__(self) -> None:
         self.times, self.gt, self.est, self.gt_xy, self.est_xy = [], [], [], [], []
         self.traffic: dict[str, list[tuple[float, float]]] = {}
+        self._rows: list[dict] = []  # trace values measured during the tick, a dict a tick
         self._map: list[np.ndarray] = []  # points of voxels not mapped before
         self._mapped = np.zeros(0, dtype=np.int64)  # sorted voxel keys of the map
         self._clock: list[tuple[float, dict]] = [(time.perf_counter(), {})]  # wall clock and stage totals a tick
@@ -269,6 +292,24 @@ class _Recorder:
         self.est_xy.append(est_xy)
         for v in traffic:
             self.traffic.setdefault(v.id, []).append((v.x, v.y))
+        self._rows.append({})
+
+    def trace(self, **values: float) -> None:
+        """Values of this tick's trace.csv row (TRACE)."""
+        self._rows[-1].update(values)
+
+    def trace_columns(self, frame, gt: np.ndarray, est: np.ndarray) -> dict[str, np.ndarray]:
+        times = np.asarray(self.times)
+        true_frenet = frame.to_frenet(np.asarray(self.gt_xy))
+        est_frenet = frame.to_frenet(np.asarray(self.est_xy))
+        yaw_error = np.degrees(np.remainder(np.arctan2(est[:, 1, 0], est[:, 0, 0]) - np.arctan2(gt[:, 1, 0], gt[:, 0, 0])
+                                            + np.pi, 2 * np.pi) - np.pi)
+        columns = {"t": times, "s_m": true_frenet[:, 0] - true_frenet[0, 0], "y_m": true_frenet[:, 1],
+                   "y_est_m": est_frenet[:, 1], "yaw_rate_deg_s": np.r_[0.0, _yaw_rates(gt, times)],
+                   "xy_error_m": drift_over_time(gt, est), "yaw_error_deg": yaw_error}
+        for name in ("speed_ms", "target_ms", "vehicle_share", "gap_m"):
+            columns[name] = np.array([row.get(name, np.nan) for row in self._rows], dtype=float)
+        return {name: columns[name] for name in TRACE}
 
     def map_add(self, points: np.ndarray) -> None:
         """The first point of each voxel not mapped yet (what is mapped stays put)."""
@@ -310,7 +351,8 @@ class _Recorder:
         })
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
-                         self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id, self.stage_ticks())
+                         self.traffic, points, timing, loop.sim.static.layout, loop.scenario.ego_id, self.stage_ticks(),
+                         self.trace_columns(loop.sim.frame, gt, est))
 
 
 def _yaw_rates(poses: np.ndarray, times: np.ndarray) -> np.ndarray:

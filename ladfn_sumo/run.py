@@ -27,7 +27,9 @@ scenario parameters (<param key=... value=...> on the ego's <vehicle> in the rou
 
 The folder holds config.yaml (effective config), gt.tum and est.tum (evo reads them:
 evo_ape tum gt.tum est.tum), metrics.json, trajectory.png, drift.png, map.ply (the
-accumulated point cloud, placed with the estimated poses) and timing.json.
+accumulated point cloud, placed with the estimated poses), timing.json and trace.csv
+(a row a tick: true and estimated lateral offset, speed and commanded speed, yaw
+rate, xy and yaw error, the share of returns on vehicles, the gap to traffic).
 """
 
 from __future__ import annotations

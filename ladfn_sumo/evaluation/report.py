@@ -24,7 +24,8 @@ import open3d as o3d  # noqa: E402
 from ladfn_sumo.evaluation.outputs import tum_text  # noqa: E402
 from ladfn_sumo.evaluation.plots import draw_layout, _fill  # noqa: E402
 
-FILES = ("config.yaml", "gt.tum", "est.tum", "trajectory.png", "drift.png", "map.ply", "timing.json", "metrics.json")
+FILES = ("config.yaml", "gt.tum", "est.tum", "trace.csv", "trajectory.png", "drift.png", "map.ply", "timing.json",
+         "metrics.json")
 
 
 def write_results(out: Path, result, config_text: str) -> Path:
@@ -35,6 +36,7 @@ def write_results(out: Path, result, config_text: str) -> Path:
         (stage / "config.yaml").write_text(config_text)
         (stage / "gt.tum").write_text(tum_text(result.times, result.gt))
         (stage / "est.tum").write_text(tum_text(result.times, result.est))
+        (stage / "trace.csv").write_text(trace_text(result.trace))
         trajectory_plot(stage / "trajectory.png", result)
         drift_plot(stage / "drift.png", result)
         cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(result.map_points))
@@ -73,6 +75,17 @@ def _commit(stage: Path, out: Path, names) -> None:
             os.replace(stage / name, out / name)
     finally:
         signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+
+
+def trace_text(trace: dict[str, np.ndarray]) -> str:
+    """trace.csv: a header of column names (loop.TRACE says what each is), a row a tick;
+    empty where a value was not measured (no vehicle near: no gap)."""
+    names = list(trace)
+    rows = np.column_stack([trace[n] for n in names]) if names else np.zeros((0, 0))
+    lines = [",".join(names)]
+    for row in rows:
+        lines.append(",".join("" if not np.isfinite(v) else f"{v:.4f}" for v in row))
+    return "\n".join(lines) + "\n"
 
 
 def trajectory_plot(path: Path, result) -> None:

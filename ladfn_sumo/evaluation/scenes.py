@@ -88,11 +88,43 @@ class SceneLayout:
     def describe(self) -> str:
         shape = "straight" if abs(self.curve_deg) < 1.0 else f"bend {self.curve_deg:+.0f} deg"
         blocks = ", ".join(f"{b.kind} {b.start:.0f}-{b.end:.0f} m" + (f" {'left' if b.side > 0 else 'right'} "
-                                                                      f"{b.facade:.0f} m" if b.kind == "rich" else "")
+                                                                      f"{b.facade:g} m" if b.kind == "rich" else "")
                            for b in self.blocks)
         vans = "; ".join(f"{t.type} lane {t.lane:+d} gap {t.gap:+.1f} m {t.speed:g} m/s" for t in self.traffic)
         return (f"{self.name}: {self.lanes} lanes, {shape}, {self.run_length:.0f} m, ego lane {self.ego_lane}; "
                 f"{blocks}; {vans or 'static'}")
+
+
+def _blocks(*spec) -> tuple[Block, ...]:
+    """Blocks from (kind, length[, side, facade]) in order along the road."""
+    out, at = [], 0.0
+    for kind, length, *rich in spec:
+        out.append(Block(kind, at, length, *rich))
+        at += length
+    return tuple(out)
+
+
+# The paper's five scenes (§VI-B: runs of 100-500 m; 1 and 4 static; 2, 3 and 5 with up to
+# two moving vehicles; one curved), laid out by the rules before any of them was run.
+PAPER = {
+    "scene1": SceneLayout("scene1", 3, 0.0, 200.0, 1, _blocks(("rich", 80.0, 1, 19.0), ("poor", 60.0),
+                                                              ("rich", 100.0, -1, 19.0)),
+                          note="static; the rich side switches halfway"),
+    "scene2": SceneLayout("scene2", 3, 60.0, 300.0, 1, _blocks(("poor", 70.0), ("rich", 110.0, -1, 18.5),
+                                                               ("poor", 70.0), ("rich", 90.0, 1, 19.5)),
+                          (Traffic("van", -1, 2.0, CRUISE), Traffic("van", 1, 6.0, CRUISE)),
+                          note="a 60 degree left bend; the first rich block on the outer side, a van beside it"),
+    "scene3": SceneLayout("scene3", 3, 0.0, 200.0, 1, _blocks(("rich", 110.0, 1, 18.5), ("poor", 90.0)),
+                          (Traffic("van", 1, 1.0, CRUISE), Traffic("van", -1, 8.0, CRUISE)),
+                          note="a van beside the ego between it and the features"),
+    "scene4": SceneLayout("scene4", 3, 0.0, 350.0, 1, _blocks(("rich", 100.0, -1, 19.0), ("poor", 150.0),
+                                                              ("rich", 100.0, 1, 19.0)),
+                          note="static; a 150 m poor stretch between rich blocks on opposite sides"),
+    "scene5": SceneLayout("scene5", 4, 0.0, 400.0, 1, _blocks(("rich", 100.0, 1, 18.5), ("poor", 120.0),
+                                                              ("rich", 100.0, -1, 19.5), ("poor", 80.0)),
+                          (Traffic("van", 1, 3.0, CRUISE), Traffic("van", -1, 7.0, CRUISE)),
+                          note="4 lanes; vans beside the ego on both sides"),
+}
 
 
 def check(layout: SceneLayout, rules: Rules = RULES) -> list[str]:
@@ -188,9 +220,11 @@ def draw(seed: int, index: int, rules: Rules = RULES) -> SceneLayout:
     return layout
 
 
-def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RULES) -> Path:
-    """The scene's files in ``folder`` (``<name>.nod/.edg/.net/.poly.xml``, ``.sumocfg``,
-    ``.rou.xml``); returns the .sumocfg. Refuses a layout that breaks the rules."""
+def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RULES,
+          sumocfg: Path | None = None) -> Path:
+    """The scene's files in ``folder`` (``<name>.nod/.edg/.net/.poly.xml``) and its
+    ``.sumocfg`` and ``.rou.xml`` (in ``folder`` too unless ``sumocfg`` names another
+    place); returns the .sumocfg. Refuses a layout that breaks the rules."""
     broken = check(layout, rules)
     if broken:
         raise LadfnError(f"{layout.name}: breaks the scene rules: {'; '.join(broken)}")
@@ -201,7 +235,7 @@ def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RUL
     net = write_road(folder, name, centre, layout.lanes, netconvert)
     rng = np.random.default_rng([layout.seed, layout.index, 1])
     (folder / f"{name}.poly.xml").write_text(_world(centre, layout, rules, rng))
-    sumocfg = folder / f"{name}.sumocfg"
+    sumocfg = sumocfg or folder / f"{name}.sumocfg"
     route = list(authoring.read_net(net).getEdges())
     authoring.write_scenario(sumocfg, net, [folder / f"{name}.poly.xml"], route, layout.run_length,
                              list(layout.traffic), CRUISE, layout.ego_lane, depart=LEAD_IN,

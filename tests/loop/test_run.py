@@ -55,6 +55,23 @@ def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, 
     assert len(times) == len(est) == m["ticks"]
     np.testing.assert_allclose(gt[0], np.eye(4), atol=1e-9)
     np.testing.assert_allclose(est[0], np.eye(4), atol=1e-9)
+    # trace.csv: a row a tick, agreeing with the trajectories and the metrics
+    import csv
+
+    from ladfn_sumo.loop import TRACE
+
+    with open(out / "trace.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert list(rows[0]) == list(TRACE) and len(rows) == m["ticks"]
+    error = np.array([float(r["xy_error_m"]) for r in rows])
+    np.testing.assert_allclose(error, np.linalg.norm(est[:, :2, 3] - gt[:, :2, 3], axis=1), atol=2e-4)
+    assert abs(float(rows[-1]["yaw_error_deg"])) == pytest.approx(m["yaw_offset_deg"], abs=1e-3)
+    assert float(rows[-1]["s_m"]) == pytest.approx(40.0, abs=1.5)  # the goal, 40 m along
+    speed = np.array([float(r["speed_ms"]) for r in rows])
+    assert speed[0] < 0.5 and 5.0 < speed.max() <= 12.0  # from rest; the planner may go faster than 8 m/s
+    share = np.array([float(r["vehicle_share"]) for r in rows])
+    assert share.max() > 0.0 and share.max() < 0.5  # the car alongside is seen
+    assert all(r["gap_m"] != "" for r in rows)  # the car is there throughout
 
 
 def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual(short_scene, tmp_path):
