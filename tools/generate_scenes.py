@@ -5,6 +5,7 @@ compare with tools/reproduce_paper.py --scenes DIR.
 
     python tools/generate_scenes.py --seed 0 --count 20 --out scenarios/family0
     python tools/reproduce_paper.py --scenes scenarios/family0 --jobs 2 --out results/family0
+    python tools/generate_scenes.py --paper --out runs/paper_scenes    # the paper's five, by the rules
 
 Scene k of family seed S is drawn from numpy's default_rng([S, k]) alone: road (3-4
 lanes, straight or one bend), rich blocks (buildings, facades in the rules' band, one
@@ -30,13 +31,17 @@ from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible  # no
 def main(argv=None) -> None:
     interruptible()
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--seed", type=int, required=True, help="the family's seed")
-    parser.add_argument("--count", type=int, required=True, help="scenes to draw")
+    parser.add_argument("--seed", type=int, default=None, help="the family's seed")
+    parser.add_argument("--count", type=int, default=None, help="scenes to draw")
+    parser.add_argument("--paper", action="store_true", help="the paper's five scenes (scenes.PAPER) instead")
     parser.add_argument("--out", type=Path, required=True, help="the folder to write (one sub-folder a scene)")
     parser.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     args = parser.parse_args(argv)
-    if args.count <= 0:
-        fail(f"--count {args.count}: give a positive number of scenes")
+    family = args.seed is not None or args.count is not None
+    if args.paper == family:
+        fail("give --seed S --count N (a family) or --paper (the five scenes)" + (", not both" if args.paper else ""))
+    if not args.paper and (args.seed is None or args.count is None or args.count <= 0):
+        fail(f"--seed {args.seed} --count {args.count}: a family needs a seed and a positive count")
     if args.out.exists() and not args.overwrite:
         fail(f"--out {args.out}: exists; a family is generated once (pass --overwrite to replace it)")
     from ladfn_sumo.evaluation import scenes
@@ -46,12 +51,15 @@ def main(argv=None) -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(dir=args.out.parent, prefix=f".{args.out.name}."))
     try:
-        layouts = [scenes.draw(args.seed, k) for k in range(args.count)]
+        if args.paper:
+            layouts, what = list(scenes.PAPER.values()), "the paper's five scenes (python tools/generate_scenes.py --paper)"
+        else:
+            layouts = [scenes.draw(args.seed, k) for k in range(args.count)]
+            what = (f"family seed {args.seed}, {args.count} scenes (python tools/generate_scenes.py --seed {args.seed} "
+                    f"--count {args.count})")
         for layout in layouts:
             scenes.write(layout, stage / layout.name, tool)
-        (stage / "family.txt").write_text(
-            f"family seed {args.seed}, {args.count} scenes (python tools/generate_scenes.py --seed {args.seed} "
-            f"--count {args.count})\n" + "".join(layout.describe() + "\n" for layout in layouts))
+        (stage / "family.txt").write_text(what + "\n" + "".join(layout.describe() + "\n" for layout in layouts))
         if args.out.exists():
             shutil.rmtree(args.out)
         stage.rename(args.out)  # all of it or nothing: an interrupted run leaves no half-written family
@@ -61,7 +69,7 @@ def main(argv=None) -> None:
         fail(str(err))
     finally:
         shutil.rmtree(stage, ignore_errors=True)
-    print(f"{args.count} scenes of family seed {args.seed} in {args.out} (layouts: {args.out / 'family.txt'}); "
+    print(f"{len(layouts)} scenes in {args.out} (layouts: {args.out / 'family.txt'}); "
           f"run them with: python tools/reproduce_paper.py --scenes {args.out}")
 
 

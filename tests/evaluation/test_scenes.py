@@ -106,3 +106,14 @@ def test_the_generator_writes_a_family_once_and_its_scenes_run(tmp_path):
     scenario = replace(load_scenario(cfg), run_length=30.0)
     result = ClosedLoop(scenario, config).run()
     assert result.metrics["end_reason"] == "goal" and result.metrics["distance_m"] > 29.0
+
+
+def test_the_paper_scenes_follow_the_rules_and_section_vi_b():
+    paper = scenes.PAPER
+    assert list(paper) == [f"scene{k}" for k in range(1, 6)]
+    for name, layout in paper.items():
+        assert scenes.check(layout) == [], name
+        assert 100.0 <= layout.run_length <= 500.0
+    assert not paper["scene1"].traffic and not paper["scene4"].traffic  # static
+    assert all(1 <= len(paper[n].traffic) <= 2 for n in ("scene2", "scene3", "scene5"))  # up to two moving vehicles
+    assert sum(bool(layout.curve_deg) for layout in paper.values()) >= 1
