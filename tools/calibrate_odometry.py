@@ -15,6 +15,8 @@ constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration`
   (e) traffic + F: the same, vehicle points filtered out ("+F")
   (d', e')     the same two vans on the poor stretch, unfiltered and filtered
   (a*, b*)     as (a, b) with the facades 8 m closer (10-12 m from the road centre)
+  (h, i)       far: the rich stretch's buildings 5 m further out (facades 23-25 m) and
+               nothing nearer (no lamps), lane centre and hugging the feature side
   (f, g)       the rich stretch with a lane change to the left 40 m in, 3.5 m sideways
                over 30 m (yaw rate up to 9 deg/s) or over 15 m (up to 35 deg/s, what the
                closed loop's planner asks at worst): does rotation cost the estimator?
@@ -53,6 +55,8 @@ STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (Scripte
     "(e') poor + two vans within 10 m, filtered (+F)": ("traffic_poor", 0.0, True, ()),
     "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False, ()),
     "(b*) the same, hugging the feature side": ("rich_near", 3.5, False, ()),
+    "(h) far: facades 23-25 m, nothing nearer, lane centre": ("far", 0.0, False, ()),
+    "(i) the same, hugging the feature side": ("far", 3.5, False, ()),
     "(f) rich, a lane change over 30 m": ("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
     "(g) rich, a lane change over 15 m": ("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
 }

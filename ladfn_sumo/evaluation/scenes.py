@@ -47,7 +47,11 @@ class Rules:
     run_length: tuple[float, float] = (100.0, 500.0)  # [m] the paper's 100-500 m
     lanes: tuple[int, int] = (3, 4)
     curve_deg: tuple[float, float] = (20.0, 60.0)  # |heading change| of a curved road
-    rich_facade: tuple[float, float] = (18.0, 20.0)  # [m] facade distance from the road centre
+    # [m] facade distance from the road centre: where closeness pays. Open loop, 150 m, nothing
+    # nearer (calibration (h, i); a scan of the distance, 2 seeds): facades at 18 m drift 0.04 %
+    # of distance at the lane centre, 21 m 0.07 %, 22 m 0.16 %, 23 m 0.38 %, 24 m 0.82 %, 25 m
+    # 51 % (one seed loses the motion), 30 m 100 %; 3.5 m closer (hugging) 23 m -> 0.05 %
+    rich_facade: tuple[float, float] = (22.0, 24.0)
     rich_length: tuple[float, float] = (60.0, 120.0)  # [m] a rich block
     poor_length: tuple[float, float] = (60.0, 160.0)  # [m] a poor stretch between rich blocks
     poor_trees: tuple[float, float] = (14.0, 18.0)  # [m] trees of poor stretches, from the road centre
@@ -107,21 +111,21 @@ def _blocks(*spec) -> tuple[Block, ...]:
 # The paper's five scenes (§VI-B: runs of 100-500 m; 1 and 4 static; 2, 3 and 5 with up to
 # two moving vehicles; one curved), laid out by the rules before any of them was run.
 PAPER = {
-    "scene1": SceneLayout("scene1", 3, 0.0, 200.0, 1, _blocks(("rich", 80.0, 1, 19.0), ("poor", 60.0),
-                                                              ("rich", 100.0, -1, 19.0)),
+    "scene1": SceneLayout("scene1", 3, 0.0, 200.0, 1, _blocks(("rich", 80.0, 1, 23.0), ("poor", 60.0),
+                                                              ("rich", 100.0, -1, 23.0)),
                           note="static; the rich side switches halfway"),
-    "scene2": SceneLayout("scene2", 3, 60.0, 300.0, 1, _blocks(("poor", 70.0), ("rich", 110.0, -1, 18.5),
-                                                               ("poor", 70.0), ("rich", 90.0, 1, 19.5)),
+    "scene2": SceneLayout("scene2", 3, 60.0, 300.0, 1, _blocks(("poor", 70.0), ("rich", 110.0, -1, 22.5),
+                                                               ("poor", 70.0), ("rich", 90.0, 1, 23.5)),
                           (Traffic("van", -1, 2.0, CRUISE), Traffic("van", 1, 6.0, CRUISE)),
                           note="a 60 degree left bend; the first rich block on the outer side, a van beside it"),
-    "scene3": SceneLayout("scene3", 3, 0.0, 200.0, 1, _blocks(("rich", 110.0, 1, 18.5), ("poor", 90.0)),
+    "scene3": SceneLayout("scene3", 3, 0.0, 200.0, 1, _blocks(("rich", 110.0, 1, 22.5), ("poor", 90.0)),
                           (Traffic("van", 1, 1.0, CRUISE), Traffic("van", -1, 8.0, CRUISE)),
                           note="a van beside the ego between it and the features"),
-    "scene4": SceneLayout("scene4", 3, 0.0, 350.0, 1, _blocks(("rich", 100.0, -1, 19.0), ("poor", 150.0),
-                                                              ("rich", 100.0, 1, 19.0)),
+    "scene4": SceneLayout("scene4", 3, 0.0, 350.0, 1, _blocks(("rich", 100.0, -1, 23.0), ("poor", 150.0),
+                                                              ("rich", 100.0, 1, 23.0)),
                           note="static; a 150 m poor stretch between rich blocks on opposite sides"),
-    "scene5": SceneLayout("scene5", 4, 0.0, 400.0, 1, _blocks(("rich", 100.0, 1, 18.5), ("poor", 120.0),
-                                                              ("rich", 100.0, -1, 19.5), ("poor", 80.0)),
+    "scene5": SceneLayout("scene5", 4, 0.0, 400.0, 1, _blocks(("rich", 100.0, 1, 22.5), ("poor", 120.0),
+                                                              ("rich", 100.0, -1, 23.5), ("poor", 80.0)),
                           (Traffic("van", 1, 3.0, CRUISE), Traffic("van", -1, 7.0, CRUISE)),
                           note="4 lanes; vans beside the ego on both sides"),
 }
