@@ -129,7 +129,7 @@ class ClosedLoop:
             clock = time.perf_counter()
             if self.planner is not None:
                 if t >= next_plan:
-                    path, speeds = self._ladfn_path(est_box, true, traffic, y_c)
+                    path, speeds = self._ladfn_path(est_box, true, traffic, y_c, t)
                     plan_start, next_plan = t, t + cfg.planner.replan_every
                 k = int((t - plan_start) / cfg.planner.step_duration + 1e-9)
                 target_speed = float(speeds[min(k, len(speeds) - 1)])
@@ -208,7 +208,7 @@ class ClosedLoop:
         near = [v.speed for v in traffic if math.hypot(v.x - true.x, v.y - true.y) <= self.config.run.traffic_radius]
         return float(np.mean(near)) if near else self.scenario.cruise_speed
 
-    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c) -> tuple[ArcSpline, np.ndarray]:
+    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c, t: float = 0.0) -> tuple[ArcSpline, np.ndarray]:
         """The planner's path, on the estimated pose, and its commanded speeds [m/s] per
         planner step; traffic as the sensor sees it (relative to the true ego) placed
         around the estimated ego, with its boxes' sizes; the ego's speed its own (wheel
@@ -228,6 +228,8 @@ class ClosedLoop:
                              np.array(cars, dtype=float).reshape(-1, 5), true.speed * pc.step_duration)
         plan = self.planner.plan(state)
         waypoints = trackable_waypoints(plan.waypoints, self.planner.smoothing, pc.max_lateral_slope)
+        if t < pc.start_hold:  # the start ramp: keep the lane, take the plan's speeds
+            waypoints[:, 1] = waypoints[0, 1]
         world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
         world[0] = est_box[:2]
         self.stanley.reset()

@@ -3,6 +3,7 @@ determinism, collisions reported, bad input refused in one sentence."""
 
 from __future__ import annotations
 
+import csv
 import json
 import signal
 import subprocess
@@ -56,8 +57,6 @@ def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, 
     np.testing.assert_allclose(gt[0], np.eye(4), atol=1e-9)
     np.testing.assert_allclose(est[0], np.eye(4), atol=1e-9)
     # trace.csv: a row a tick, agreeing with the trajectories and the metrics
-    import csv
-
     from ladfn_sumo.loop import TRACE
 
     with open(out / "trace.csv", newline="") as handle:
@@ -83,6 +82,18 @@ def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual
     # the car starts one 3.5 m lane to the right and the planner heads left, for the buildings:
     # box to box, never closer than a lane less the two half-widths (1.7 m), less a little for the start
     assert 1.4 < m["min_gap_m"] < 30.0
+    # without a start hold the planner leaves its lane within the first 3 s; with planner.start_hold 3 it
+    # keeps the lane that long (trace.csv, the truth) and still reaches the goal, at the plan's speeds
+    (tmp_path / "hold.yaml").write_text("planner:\n  start_hold: 3.0\n")
+    held = _run(short_scene, tmp_path / "held", "--method", "ladfn", "--odometry", "oracle",
+                "--config", str(tmp_path / "hold.yaml"))
+    assert held["end_reason"] == "goal"
+    lateral = {}
+    for name in ("oracle", "held"):
+        with open(tmp_path / name / "trace.csv", newline="") as handle:
+            rows = [r for r in csv.DictReader(handle) if float(r["t"]) < 3.0]
+        lateral[name] = np.array([float(r["y_m"]) for r in rows])
+    assert np.ptp(lateral["oracle"]) > 0.5 and np.ptp(lateral["held"]) < 0.1
 
 
 def test_same_seed_twice_gives_identical_metrics(short_scene, tmp_path):
