@@ -208,7 +208,7 @@ class ClosedLoop:
         near = [v.speed for v in traffic if math.hypot(v.x - true.x, v.y - true.y) <= self.config.run.traffic_radius]
         return float(np.mean(near)) if near else self.scenario.cruise_speed
 
-    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c, t: float = 0.0) -> tuple[ArcSpline, np.ndarray]:
+    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c, t: float) -> tuple[ArcSpline, np.ndarray]:
         """The planner's path, on the estimated pose, and its commanded speeds [m/s] per
         planner step; traffic as the sensor sees it (relative to the true ego) placed
         around the estimated ego, with its boxes' sizes; the ego's speed its own (wheel

@@ -171,12 +171,11 @@ def check(layout: SceneLayout, rules: Rules = RULES) -> list[str]:
         broken.append(f"the blocks end at {at:g} m, before the goal ({layout.run_length:g} m)")
     if layout.traffic:
         inside(len(layout.traffic), rules.vans, "vans")
-        rich = next((b for b in layout.blocks if b.kind == "rich"), None)
         for t in layout.traffic:
             if t.type != "van" or abs(t.lane) != 1 or abs(t.speed - CRUISE) > 1e-9 or t.keep_right:
                 broken.append(f"traffic {t}: not a van at the cruise speed in a lane next to the ego's")
             inside(t.gap, rules.van_gap, "van gap")
-        if rich is not None and not any(t.lane == rich.side for t in layout.traffic):
+        if rich and not any(t.lane == rich[0].side for t in layout.traffic):
             broken.append("no van between the ego and the first rich block")
         lanes = [t.lane for t in layout.traffic]
         if len(set(lanes)) < len(lanes) and abs(layout.traffic[0].gap - layout.traffic[1].gap) < 9.0:
@@ -279,8 +278,8 @@ def centre_line(length: float, curve_deg: float, step: float = 2.0) -> np.ndarra
 
 
 @dataclass
-class _Frame:
-    """Arc length along the centre line -> a point ``out`` metres to one side of it."""
+class RoadSides:
+    """Arc length along a centre line -> a point ``out`` metres to one side of it (> 0: left)."""
 
     centre: np.ndarray
     s: np.ndarray = field(init=False)
@@ -291,20 +290,30 @@ class _Frame:
         self.s = np.r_[0.0, np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))]
         self.heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
 
+    @property
+    def length(self) -> float:
+        return float(self.s[-1])
+
     def point(self, along: float, out: float) -> tuple[float, float]:
-        """``out`` > 0: left of the road."""
         k = min(int(np.searchsorted(self.s, along)), len(self.heading) - 1)
         x, y = np.interp(along, self.s, self.centre[:, 0]), np.interp(along, self.s, self.centre[:, 1])
         return float(x - out * math.sin(self.heading[k])), float(y + out * math.cos(self.heading[k]))
+
+
+def building_poly(ident: str, corners, height: float) -> str:
+    """One building as a SUMO polygon line (its height as the ``height`` param)."""
+    points = " ".join(f"{x:.2f},{y:.2f}" for x, y in corners)
+    return (f'    <poly id="{ident}" type="building" color="0.55,0.55,0.6" fill="1" layer="1" '
+            f'shape="{points}"><param key="height" value="{height:.1f}"/></poly>\n')
 
 
 def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random.Generator) -> str:
     """Rich blocks: a row of buildings along their side, facades at the block's distance
     (each building's own within 1 m of it, inside the band); everywhere else, both sides:
     trees far apart (poor). Arc lengths of the blocks count from the ego's start."""
-    frame = _Frame(centre)
+    frame = RoadSides(centre)
     lines: list[str] = []
-    end = frame.s[-1]
+    end = frame.length
 
     def rich_at(along: float, side: int) -> bool:
         return any(b.kind == "rich" and b.side == side and b.start <= along - LEAD_IN < b.end for b in layout.blocks)
@@ -321,9 +330,7 @@ def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random
             front = np.linspace(at, at + frontage, max(2, int(frontage / 2.0) + 1))  # following a bend
             corners = [frame.point(a, block.side * facade) for a in front]
             corners += [frame.point(a, block.side * (facade + depth)) for a in front[::-1]]
-            points = " ".join(f"{x:.2f},{y:.2f}" for x, y in corners)
-            lines.append(f'    <poly id="b{len(lines)}" type="building" color="0.55,0.55,0.6" fill="1" layer="1" '
-                         f'shape="{points}"><param key="height" value="{rng.uniform(8.0, 22.0):.1f}"/></poly>\n')
+            lines.append(building_poly(f"b{len(lines)}", corners, rng.uniform(8.0, 22.0)))
             at += frontage + float(rng.uniform(2.0, 5.0))
     for side in (1, -1):
         along = float(rng.uniform(0.0, rules.poor_tree_spacing[0]))

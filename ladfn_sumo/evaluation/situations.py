@@ -17,13 +17,12 @@ is room. The run is 60-100 m.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from ladfn_sumo.evaluation.scenes import centre_line, write_road
+from ladfn_sumo.evaluation.scenes import RoadSides, building_poly, centre_line, write_road
 from ladfn_sumo.simulation import authoring
 from ladfn_sumo.simulation.authoring import GOAL_MARGIN, Traffic
 
@@ -97,24 +96,17 @@ def _buildings(centre: np.ndarray, situation: Situation, rng: np.random.Generato
     """Rows of buildings 3-8 m beyond the road's edge on the chosen side(s)."""
     half = 0.5 * situation.lanes * LANE_WIDTH
     sides = {"left": (1,), "right": (-1,), "both": (1, -1), "none": ()}[situation.buildings]
-    seg = np.diff(centre, axis=0)
-    s = np.r_[0.0, np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))]
-    heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+    frame = RoadSides(centre)
     lines = []
     for side in sides:
         setback = float(rng.uniform(3.0, 8.0))
         at = float(rng.uniform(0.0, 6.0))
-        while at < s[-1] - 12.0:
+        while at < frame.length - 12.0:
             size, depth = float(rng.uniform(10.0, 16.0)), float(rng.uniform(8.0, 12.0))
-            corners = []
-            for along, out in ((at, half + setback), (at + size, half + setback),
-                               (at + size, half + setback + depth), (at, half + setback + depth)):
-                k = min(int(np.searchsorted(s, along)), len(heading) - 1)
-                x, y = np.interp(along, s, centre[:, 0]), np.interp(along, s, centre[:, 1])
-                corners.append((x - side * out * math.sin(heading[k]), y + side * out * math.cos(heading[k])))
-            points = " ".join(f"{x:.2f},{y:.2f}" for x, y in corners)
-            lines.append(f'    <poly id="b{len(lines)}" type="building" color="0.55,0.55,0.6" fill="1" layer="1" '
-                         f'shape="{points}"><param key="height" value="{rng.uniform(8.0, 20.0):.1f}"/></poly>\n')
+            corners = [frame.point(along, side * out) for along, out in
+                       ((at, half + setback), (at + size, half + setback),
+                        (at + size, half + setback + depth), (at, half + setback + depth))]
+            lines.append(building_poly(f"b{len(lines)}", corners, rng.uniform(8.0, 20.0)))
             at += size + float(rng.uniform(2.0, 6.0))
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by ladfn_sumo.evaluation.situations -->\n'
             "<additional>\n" + "".join(lines) + "</additional>\n")
