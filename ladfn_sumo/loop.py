@@ -113,7 +113,7 @@ class ClosedLoop:
         mount = sim.mount
         start_sensor = None  # the first sweep's pose: the odometry frame's identity
         lane_y = min(frame.section(s0).lane_centres, key=lambda c: abs(c - y0))
-        path = self._lane_path(s0, goal, lane_y) if self.planner is None else None
+        path = self._lane_path(s0, goal, lane_y)  # Vanilla Stanley's, and LADFN's during planner.start_hold
         est = np.eye(4)
         est_box = (box.x, box.y, box.yaw)
         y_c, next_plan, target_speed = 0.0, 0.0, self.scenario.cruise_speed
@@ -127,9 +127,9 @@ class ClosedLoop:
         traffic: tuple[VehicleBox, ...] = ()  # as the last tick left it
         while True:
             clock = time.perf_counter()
-            if self.planner is not None:
+            if self.planner is not None and t >= cfg.planner.start_hold:
                 if t >= next_plan:
-                    path, speeds = self._ladfn_path(est_box, true, traffic, y_c, t)
+                    path, speeds = self._ladfn_path(est_box, true, traffic, y_c)
                     plan_start, next_plan = t, t + cfg.planner.replan_every
                 k = int((t - plan_start) / cfg.planner.step_duration + 1e-9)
                 target_speed = float(speeds[min(k, len(speeds) - 1)])
@@ -208,7 +208,7 @@ class ClosedLoop:
         near = [v.speed for v in traffic if math.hypot(v.x - true.x, v.y - true.y) <= self.config.run.traffic_radius]
         return float(np.mean(near)) if near else self.scenario.cruise_speed
 
-    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c, t: float) -> tuple[ArcSpline, np.ndarray]:
+    def _ladfn_path(self, est_box, true: BicycleState, traffic, y_c) -> tuple[ArcSpline, np.ndarray]:
         """The planner's path, on the estimated pose, and its commanded speeds [m/s] per
         planner step; traffic as the sensor sees it (relative to the true ego) placed
         around the estimated ego, with its boxes' sizes; the ego's speed its own (wheel
@@ -228,8 +228,6 @@ class ClosedLoop:
                              np.array(cars, dtype=float).reshape(-1, 5), true.speed * pc.step_duration)
         plan = self.planner.plan(state)
         waypoints = trackable_waypoints(plan.waypoints, self.planner.smoothing, pc.max_lateral_slope)
-        if t < pc.start_hold:  # the start ramp: keep the lane, take the plan's speeds
-            waypoints[:, 1] = waypoints[0, 1]
         world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
         world[0] = est_box[:2]
         self.stanley.reset()

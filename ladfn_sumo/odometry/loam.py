@@ -12,7 +12,9 @@ Per sweep:
    (constant velocity). With the last sweep's motion alone, each sweep's error feeds the
    next guess and the loop oscillates into divergence: measured on this simulator, ICP
    of every flavour tried (point-to-point, point-to-plane, GICP) diverged within ~40
-   sweeps that way and stayed stable with the mean of 5.
+   sweeps that way and stayed stable with the mean of 5. The mean of 5 lags a turn's
+   onset (a lane change over 15 m: 0.61 % of distance against 0.08 % with 3; README,
+   Calibration (g)), so the default is the mean of the last 3.
 3. Registration (``registration.py``): the features deskewed with the guess's motion and
    aligned as a rigid cloud, then deskewed with that estimate and aligned again
    (``deskew: rounds``), or the sweep's first and last poses estimated together
@@ -73,7 +75,7 @@ class LoamSettings(BaseModel):
     steps: int = Field(4, ge=1)  # ... Gauss-Newton steps on those pairs
     converged: float = Field(1e-4, gt=0.0)  # [m, rad] a step this small ends the steps on one set of pairs
     repair: float = Field(0.01, gt=0.0)  # [m] a pose change (or a new deskew) that moves the features less keeps the pairs
-    motion_window: int = Field(5, ge=1)  # sweeps averaged into the constant-velocity guess
+    motion_window: int = Field(3, ge=1)  # sweeps averaged into the constant-velocity guess
     ground_edges: bool = False  # A-LOAM: ground points may be edges (no LeGO-LOAM segmentation)
     ground_vertical: bool = True  # LeGO-LOAM: ground rows move only z, roll and pitch
     # "rounds": deskewed with the guess, aligned as a rigid cloud, deskewed again with that

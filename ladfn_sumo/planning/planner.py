@@ -60,9 +60,10 @@ class PlannerConfig(BaseModel):
     edge_clearance: float = Field(0.5, ge=0.0)
     # a masked model's shield: only actions after which braking for this many steps stays clear (mdp.safe_actions)
     stop_steps: int = Field(4, ge=0)
-    # [s] plans made this early in the run keep their lane (their speeds are followed): a lane change
-    # while accelerating from rest costs the estimator heading it never regains (experimental; 0: off)
-    start_hold: float = Field(0.0, ge=0.0)
+    # [s] the start ramp, driven as Vanilla Stanley drives (its lane, the traffic's speed) before the first
+    # plan: a lane change while accelerating from rest costs the estimator heading it never regains, and
+    # outpacing unfiltered vans from rest costs it metres (README, The closed loop). 0: plan from the start
+    start_hold: float = Field(4.0, ge=0.0)
 
 
 @dataclass(frozen=True)

@@ -82,18 +82,20 @@ def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual
     # the car starts one 3.5 m lane to the right and the planner heads left, for the buildings:
     # box to box, never closer than a lane less the two half-widths (1.7 m), less a little for the start
     assert 1.4 < m["min_gap_m"] < 30.0
-    # without a start hold the planner leaves its lane within the first 3 s; with planner.start_hold 3 it
-    # keeps the lane that long (trace.csv, the truth) and still reaches the goal, at the plan's speeds
-    (tmp_path / "hold.yaml").write_text("planner:\n  start_hold: 3.0\n")
-    held = _run(short_scene, tmp_path / "held", "--method", "ladfn", "--odometry", "oracle",
-                "--config", str(tmp_path / "hold.yaml"))
-    assert held["end_reason"] == "goal"
-    lateral = {}
-    for name in ("oracle", "held"):
+    # planner.start_hold (4 s by default): until then the ego drives as Vanilla Stanley does, tick for tick
+    # (the same seed: the same trace); from rest without it, the first plan leaves the lane within 3 s
+    stanley = _run(short_scene, tmp_path / "stanley", "--method", "stanley", "--odometry", "oracle")
+    (tmp_path / "unheld.yaml").write_text("planner:\n  start_hold: 0\n")
+    unheld = _run(short_scene, tmp_path / "unheld", "--method", "ladfn", "--odometry", "oracle",
+                  "--config", str(tmp_path / "unheld.yaml"))
+    assert stanley["end_reason"] == unheld["end_reason"] == "goal"
+    rows = {}
+    for name in ("oracle", "stanley", "unheld"):
         with open(tmp_path / name / "trace.csv", newline="") as handle:
-            rows = [r for r in csv.DictReader(handle) if float(r["t"]) < 3.0]
-        lateral[name] = np.array([float(r["y_m"]) for r in rows])
-    assert np.ptp(lateral["oracle"]) > 0.5 and np.ptp(lateral["held"]) < 0.1
+            rows[name] = [r for r in csv.DictReader(handle) if float(r["t"]) < 3.95]
+    assert len(rows["oracle"]) == 39 and rows["oracle"] == rows["stanley"]
+    lateral = np.array([float(r["y_m"]) for r in rows["unheld"] if float(r["t"]) < 3.0])
+    assert np.ptp(lateral) > 0.5 and rows["unheld"] != rows["stanley"]
 
 
 def test_same_seed_twice_gives_identical_metrics(short_scene, tmp_path):
@@ -193,7 +195,7 @@ def test_help_has_examples():
         assert said in done.stdout, said
 
 
-@pytest.mark.parametrize("scene", ["scene2", "scene3", "scene5"])
+@pytest.mark.parametrize("scene", ["scene2", "scene3", "scene5"])  # the rebuilt scenes with vans
 def test_the_shipped_planner_drives_the_traffic_scenes_to_the_goal(tmp_path, scene):
     """The planner's MDP success does not guarantee the loop's (README, Planner evaluation:
     a safety-masked model wins the MDP and collides in scenes 3 and 5, a kickstarted one in
