@@ -1,15 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Scene 1: static; buildings on the left, then on the right. -->
+<!-- written by tools/make_scenario.py: scene1: 3 lanes, straight, 200 m, ego lane 1; rich 0-80 m left 23 m, poor 80-140 m, rich 140-240 m right 23 m; static static; the rich side switches halfway -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>
-    <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <vType id="fast_car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="9.5" speedDev="0" sigma="0.2"/>
-    <vType id="van" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <route id="main" edges="main"/>
-    <vehicle id="ego" type="ego_car" route="main" depart="0" departPos="30" departLane="1" departSpeed="0">
-        <param key="ladfn.ego" value="true"/>
-        <param key="ladfn.run_length" value="200"/>
-        <param key="ladfn.speed" value="8"/>
-    </vehicle>
-
+    <route id="ego_route" edges="road"/>
+    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="30" departLane="1" departSpeed="0"><param key="ladfn.ego" value="true"/><param key="ladfn.run_length" value="200"/><param key="ladfn.speed" value="8"/></vehicle>
 </routes>

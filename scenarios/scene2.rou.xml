@@ -1,17 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Scene 2: a 60-degree left bend; buildings on the outer side, trees on the inner; three vehicles around the ego. -->
+<!-- written by tools/make_scenario.py: scene2: 3 lanes, bend +60 deg, 300 m, ego lane 1; poor 0-70 m, rich 70-180 m right 22.5 m, poor 180-250 m, rich 250-340 m left 23.5 m; van lane -1 gap +2.0 m 8 m/s; van lane +1 gap +6.0 m 8 m/s a 60 degree left bend; the first rich block on the outer side, a van beside it -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>
-    <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <vType id="fast_car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="9.5" speedDev="0" sigma="0.2"/>
-    <vType id="van" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <route id="main" edges="approach bend exit"/>
-    <vehicle id="ego" type="ego_car" route="main" depart="0" departPos="20" departLane="1" departSpeed="0">
-        <param key="ladfn.ego" value="true"/>
-        <param key="ladfn.run_length" value="300"/>
-        <param key="ladfn.speed" value="8"/>
-    </vehicle>
-    <vehicle id="van" type="van" route="main" depart="0" departPos="26" departLane="2" departSpeed="0"/>
-    <vehicle id="car_ahead" type="car" route="main" depart="0" departPos="32" departLane="1" departSpeed="0"/>
-    <vehicle id="car_right" type="car" route="main" depart="0" departPos="18" departLane="0" departSpeed="0"/>
+    <vType id="van_8" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8" speedDev="0" sigma="0.2"/>
+    <route id="ego_route" edges="road"/>
+    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="30" departLane="1" departSpeed="0"><param key="ladfn.ego" value="true"/><param key="ladfn.run_length" value="300"/><param key="ladfn.speed" value="8"/></vehicle>
+    <vehicle id="van0" type="van_8" route="ego_route" depart="0" departPos="32" departLane="0" departSpeed="0"/>
+    <vehicle id="van1" type="van_8" route="ego_route" depart="0" departPos="36" departLane="2" departSpeed="0"/>
 </routes>

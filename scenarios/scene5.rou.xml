@@ -1,17 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Scene 5: four lanes; buildings left, a wood right, gaps on both sides; three vehicles, one faster. -->
+<!-- written by tools/make_scenario.py: scene5: 4 lanes, straight, 400 m, ego lane 1; rich 0-100 m left 22.5 m, poor 100-220 m, rich 220-320 m right 23.5 m, poor 320-400 m; van lane +1 gap +3.0 m 8 m/s; van lane -1 gap +7.0 m 8 m/s 4 lanes; vans beside the ego on both sides -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>
-    <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <vType id="fast_car" vClass="passenger" length="4.5" width="1.8" height="1.5" maxSpeed="9.5" speedDev="0" sigma="0.2"/>
-    <vType id="van" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8.0" speedDev="0" sigma="0.2"/>
-    <route id="main" edges="main"/>
-    <vehicle id="ego" type="ego_car" route="main" depart="0" departPos="30" departLane="1" departSpeed="0">
-        <param key="ladfn.ego" value="true"/>
-        <param key="ladfn.run_length" value="400"/>
-        <param key="ladfn.speed" value="8"/>
-    </vehicle>
-    <vehicle id="van" type="van" route="main" depart="0" departPos="36" departLane="2" departSpeed="0"/>
-    <vehicle id="car" type="car" route="main" depart="0" departPos="40" departLane="0" departSpeed="0"/>
-    <vehicle id="fast" type="fast_car" route="main" depart="0" departPos="22" departLane="3" departSpeed="0"/>
+    <vType id="van_8" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8" speedDev="0" sigma="0.2"/>
+    <route id="ego_route" edges="road"/>
+    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="30" departLane="1" departSpeed="0"><param key="ladfn.ego" value="true"/><param key="ladfn.run_length" value="400"/><param key="ladfn.speed" value="8"/></vehicle>
+    <vehicle id="van0" type="van_8" route="ego_route" depart="0" departPos="33" departLane="2" departSpeed="0"/>
+    <vehicle id="van1" type="van_8" route="ego_route" depart="0" departPos="37" departLane="0" departSpeed="0"/>
 </routes>

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-SCENE3 = ROOT / "scenarios" / "scene3.sumocfg"
+SCENE3 = ROOT / "scenarios" / "v1" / "scene3.sumocfg"  # the v1 scene: a detailed world (lamps, parking) and a car and a van
 
 
 def sumo_tool(name: str) -> str:

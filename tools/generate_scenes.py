@@ -6,12 +6,16 @@ compare with tools/reproduce_paper.py --scenes DIR.
     python tools/generate_scenes.py --seed 0 --count 20 --out scenarios/family0
     python tools/reproduce_paper.py --scenes scenarios/family0 --jobs 2 --out results/family0
     python tools/generate_scenes.py --paper --out runs/paper_scenes    # the paper's five, by the rules
+    python tools/generate_scenes.py --paper --install --overwrite     # ... as the shipped scenes
 
 Scene k of family seed S is drawn from numpy's default_rng([S, k]) alone: road (3-4
 lanes, straight or one bend), rich blocks (buildings, facades in the rules' band, one
 side at a time) and poor stretches, and for about 60 % of the scenes one or two vans
 accompanying the ego at its cruise speed. OUT/family.txt lists every scene's layout.
 An existing OUT is refused (a family is generated once); --overwrite replaces it.
+--paper --install writes the five where the shipped scenes live instead: networks/<name>/
+(the road's sources, its net and its world) and scenarios/<name>.sumocfg (+ .rou.xml);
+the scenes they replaced stay in scenarios/v1 and networks/v1.
 """
 
 from __future__ import annotations
@@ -34,9 +38,17 @@ def main(argv=None) -> None:
     parser.add_argument("--seed", type=int, default=None, help="the family's seed")
     parser.add_argument("--count", type=int, default=None, help="scenes to draw")
     parser.add_argument("--paper", action="store_true", help="the paper's five scenes (scenes.PAPER) instead")
-    parser.add_argument("--out", type=Path, required=True, help="the folder to write (one sub-folder a scene)")
-    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+    parser.add_argument("--out", type=Path, help="the folder to write (one sub-folder a scene)")
+    parser.add_argument("--install", action="store_true",
+                        help="with --paper: write them as the shipped scenes (networks/, scenarios/)")
+    parser.add_argument("--overwrite", action="store_true", help="replace an existing --out (or shipped scenes)")
     args = parser.parse_args(argv)
+    if args.install:
+        if not args.paper or args.out is not None:
+            fail("--install writes the paper's five as the shipped scenes: give --paper --install, without --out")
+        return install(args.overwrite)
+    if args.out is None:
+        fail("--out DIR: required (the folder to write), or --paper --install")
     family = args.seed is not None or args.count is not None
     if args.paper == family:
         fail("give --seed S --count N (a family) or --paper (the five scenes)" + (", not both" if args.paper else ""))
@@ -71,6 +83,36 @@ def main(argv=None) -> None:
         shutil.rmtree(stage, ignore_errors=True)
     print(f"{len(layouts)} scenes in {args.out} (layouts: {args.out / 'family.txt'}); "
           f"run them with: python tools/reproduce_paper.py --scenes {args.out}")
+
+
+def install(overwrite: bool) -> None:
+    """scenes.PAPER written as networks/<name>/ and scenarios/<name>.sumocfg, staged first."""
+    from ladfn_sumo.evaluation import scenes
+    from ladfn_sumo.evaluation.benchmark import netconvert
+
+    names = list(scenes.PAPER)
+    targets = [ROOT / "networks" / n for n in names] + [ROOT / "scenarios" / f"{n}.{x}" for n in names
+                                                           for x in ("sumocfg", "rou.xml")]
+    present = [t for t in targets if t.exists()]
+    if present and not overwrite:
+        fail(f"{present[0].relative_to(ROOT)}: exists; pass --overwrite to replace the shipped scenes")
+    tool = netconvert()
+    stage = Path(tempfile.mkdtemp(dir=ROOT, prefix=".install."))
+    try:
+        for name, layout in scenes.PAPER.items():
+            scenes.write(layout, stage / "networks" / name, tool, sumocfg=stage / "scenarios" / f"{name}.sumocfg")
+        for target in targets:  # the sumocfg's paths (../networks/<name>/...) hold after the move
+            staged = stage / target.relative_to(ROOT)
+            if target.is_dir():
+                shutil.rmtree(target)
+            staged.replace(target)
+    except KeyboardInterrupt:
+        interrupted("the scenes not yet moved are the previous ones")
+    except LadfnError as err:
+        fail(str(err))
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+    print(f"{len(names)} scenes: networks/<name>/ and scenarios/<name>.sumocfg for {', '.join(names)}")
 
 
 if __name__ == "__main__":

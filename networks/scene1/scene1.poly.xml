@@ -1,74 +1,26 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Source polygons and POIs (SUMO additional file); edit freely. -->
+<!-- written by ladfn_sumo.evaluation.scenes: scene1: 3 lanes, straight, 200 m, ego lane 1; rich 0-80 m left 23 m, poor 80-140 m, rich 140-240 m right 23 m; static -->
 <additional>
-    <poly id="bl0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="-6.23,10.24 8.81,10.24 8.81,24.94 -6.23,24.94">
-        <param key="height" value="19.1"/>
-    </poly>
-    <poly id="bl1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="17.02,11.51 32.12,11.51 32.12,27.35 17.02,27.35">
-        <param key="height" value="12.8"/>
-    </poly>
-    <poly id="bl2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="37.95,10.48 48.38,10.48 48.38,25.84 37.95,25.84">
-        <param key="height" value="18.8"/>
-    </poly>
-    <poly id="bl3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="55.29,9.64 63.73,9.64 63.73,16.99 70.15,16.99 70.15,22.68 55.29,22.68">
-        <param key="height" value="15.3"/>
-    </poly>
-    <poly id="bl4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="77.15,10.11 93.74,10.11 93.74,25.93 77.15,25.93">
-        <param key="height" value="23.3"/>
-    </poly>
-    <poly id="bl5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="102.48,10.79 123.47,10.79 123.47,23.01 102.48,23.01">
-        <param key="height" value="17.0"/>
-    </poly>
-    <poly id="br0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="136.59,-10.07 143.48,-10.07 143.48,-14.75 153.06,-14.75 153.06,-20.63 136.59,-20.63">
-        <param key="height" value="17.4"/>
-    </poly>
-    <poly id="br1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="160.26,-11.92 172.76,-11.92 172.76,-25.33 160.26,-25.33">
-        <param key="height" value="19.2"/>
-    </poly>
-    <poly id="br2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="180.41,-9.62 190.90,-9.62 190.90,-23.49 180.41,-23.49">
-        <param key="height" value="25.7"/>
-    </poly>
-    <poly id="br3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="194.83,-9.84 214.29,-9.84 214.29,-19.99 194.83,-19.99">
-        <param key="height" value="10.0"/>
-    </poly>
-    <poly id="br4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="221.99,-10.82 241.25,-10.82 241.25,-24.72 221.99,-24.72">
-        <param key="height" value="14.0"/>
-    </poly>
-    <poly id="br5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="249.96,-11.81 266.32,-11.81 266.32,-26.30 249.96,-26.30">
-        <param key="height" value="15.1"/>
-    </poly>
-    <poly id="br6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="275.27,-10.77 288.45,-10.77 288.45,-26.00 275.27,-26.00">
-        <param key="height" value="17.1"/>
-    </poly>
-    <poly id="br7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="292.00,-11.35 300.57,-11.35 300.57,-18.62 310.00,-18.62 310.00,-24.97 292.00,-24.97">
-        <param key="height" value="10.8"/>
-    </poly>
-    <poi id="tl0" type="tree" color="0.1,0.5,0.1" x="136.62" y="12.49"/>
-    <poi id="tl1" type="tree" color="0.1,0.5,0.1" x="167.13" y="11.53"/>
-    <poi id="tl2" type="tree" color="0.1,0.5,0.1" x="194.57" y="10.74"/>
-    <poi id="tl3" type="tree" color="0.1,0.5,0.1" x="234.47" y="12.42"/>
-    <poi id="tl4" type="tree" color="0.1,0.5,0.1" x="268.28" y="13.12"/>
-    <poi id="tl5" type="tree" color="0.1,0.5,0.1" x="299.03" y="10.62"/>
-    <poi id="tr0" type="tree" color="0.1,0.5,0.1" x="10.12" y="-11.61"/>
-    <poi id="tr1" type="tree" color="0.1,0.5,0.1" x="36.44" y="-11.68"/>
-    <poi id="tr2" type="tree" color="0.1,0.5,0.1" x="62.22" y="-13.61"/>
-    <poi id="tr3" type="tree" color="0.1,0.5,0.1" x="92.84" y="-12.86"/>
-    <poi id="tr4" type="tree" color="0.1,0.5,0.1" x="126.67" y="-11.76"/>
-    <poi id="ln0" type="lamp" color="0.3,0.3,0.3" x="10.00" y="7.60"/>
-    <poi id="ln1" type="lamp" color="0.3,0.3,0.3" x="45.00" y="7.60"/>
-    <poi id="ln2" type="lamp" color="0.3,0.3,0.3" x="80.00" y="7.60"/>
-    <poi id="ln3" type="lamp" color="0.3,0.3,0.3" x="115.00" y="7.60"/>
-    <poi id="ln4" type="lamp" color="0.3,0.3,0.3" x="150.00" y="7.60"/>
-    <poi id="ln5" type="lamp" color="0.3,0.3,0.3" x="185.00" y="7.60"/>
-    <poi id="ln6" type="lamp" color="0.3,0.3,0.3" x="220.00" y="7.60"/>
-    <poi id="ln7" type="lamp" color="0.3,0.3,0.3" x="255.00" y="7.60"/>
-    <poi id="ln8" type="lamp" color="0.3,0.3,0.3" x="290.00" y="7.60"/>
-    <poi id="ls0" type="lamp" color="0.3,0.3,0.3" x="27.00" y="-7.60"/>
-    <poi id="ls1" type="lamp" color="0.3,0.3,0.3" x="62.00" y="-7.60"/>
-    <poi id="ls2" type="lamp" color="0.3,0.3,0.3" x="97.00" y="-7.60"/>
-    <poi id="ls3" type="lamp" color="0.3,0.3,0.3" x="132.00" y="-7.60"/>
-    <poi id="ls4" type="lamp" color="0.3,0.3,0.3" x="167.00" y="-7.60"/>
-    <poi id="ls5" type="lamp" color="0.3,0.3,0.3" x="202.00" y="-7.60"/>
-    <poi id="ls6" type="lamp" color="0.3,0.3,0.3" x="237.00" y="-7.60"/>
-    <poi id="ls7" type="lamp" color="0.3,0.3,0.3" x="272.00" y="-7.60"/>
+    <poly id="b0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="31.35,22.58 33.54,22.58 35.72,22.58 37.91,22.58 40.10,22.58 42.29,22.58 44.48,22.58 44.48,34.89 42.29,34.89 40.10,34.89 37.91,34.89 35.72,34.89 33.54,34.89 31.35,34.89"><param key="height" value="10.3"/></poly>
+    <poly id="b1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="47.03,23.30 49.21,23.30 51.38,23.30 53.56,23.30 55.74,23.30 57.92,23.30 57.92,33.73 55.74,33.73 53.56,33.73 51.38,33.73 49.21,33.73 47.03,33.73"><param key="height" value="13.1"/></poly>
+    <poly id="b2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="62.59,22.37 64.78,22.37 66.97,22.37 69.16,22.37 71.36,22.37 73.55,22.37 75.74,22.37 77.93,22.37 80.12,22.37 80.12,33.65 77.93,33.65 75.74,33.65 73.55,33.65 71.36,33.65 69.16,33.65 66.97,33.65 64.78,33.65 62.59,33.65"><param key="height" value="12.9"/></poly>
+    <poly id="b3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="82.53,23.77 84.85,23.77 87.18,23.77 89.50,23.77 91.83,23.77 94.15,23.77 94.15,35.27 91.83,35.27 89.50,35.27 87.18,35.27 84.85,35.27 82.53,35.27"><param key="height" value="11.5"/></poly>
+    <poly id="b4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="97.74,23.93 99.78,23.93 101.82,23.93 103.87,23.93 105.91,23.93 107.96,23.93 110.00,23.93 110.00,37.89 107.96,37.89 105.91,37.89 103.87,37.89 101.82,37.89 99.78,37.89 97.74,37.89"><param key="height" value="17.4"/></poly>
+    <poly id="b5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="170.36,-23.81 172.69,-23.81 175.01,-23.81 177.34,-23.81 179.66,-23.81 181.99,-23.81 181.99,-34.56 179.66,-34.56 177.34,-34.56 175.01,-34.56 172.69,-34.56 170.36,-34.56"><param key="height" value="8.9"/></poly>
+    <poly id="b6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="184.36,-22.61 186.42,-22.61 188.48,-22.61 190.54,-22.61 192.60,-22.61 194.66,-22.61 194.66,-33.77 192.60,-33.77 190.54,-33.77 188.48,-33.77 186.42,-33.77 184.36,-33.77"><param key="height" value="21.7"/></poly>
+    <poly id="b7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="197.95,-22.68 200.15,-22.68 202.35,-22.68 204.56,-22.68 206.76,-22.68 208.96,-22.68 211.17,-22.68 213.37,-22.68 213.37,-34.62 211.17,-34.62 208.96,-34.62 206.76,-34.62 204.56,-34.62 202.35,-34.62 200.15,-34.62 197.95,-34.62"><param key="height" value="17.1"/></poly>
+    <poly id="b8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="216.53,-23.31 218.72,-23.31 220.92,-23.31 223.12,-23.31 225.31,-23.31 227.51,-23.31 227.51,-36.43 225.31,-36.43 223.12,-36.43 220.92,-36.43 218.72,-36.43 216.53,-36.43"><param key="height" value="19.1"/></poly>
+    <poly id="b9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="231.31,-23.27 233.43,-23.27 235.55,-23.27 237.67,-23.27 239.79,-23.27 241.91,-23.27 244.04,-23.27 246.16,-23.27 248.28,-23.27 248.28,-35.70 246.16,-35.70 244.04,-35.70 241.91,-35.70 239.79,-35.70 237.67,-35.70 235.55,-35.70 233.43,-35.70 231.31,-35.70"><param key="height" value="14.7"/></poly>
+    <poly id="b10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="253.07,-23.25 255.30,-23.25 257.53,-23.25 259.76,-23.25 261.99,-23.25 264.22,-23.25 266.45,-23.25 266.45,-35.19 264.22,-35.19 261.99,-35.19 259.76,-35.19 257.53,-35.19 255.30,-35.19 253.07,-35.19"><param key="height" value="10.8"/></poly>
+    <poi id="t11" type="tree" color="0.1,0.5,0.1" x="28.21" y="17.04"/>
+    <poi id="t12" type="tree" color="0.1,0.5,0.1" x="116.08" y="16.73"/>
+    <poi id="t13" type="tree" color="0.1,0.5,0.1" x="157.94" y="15.60"/>
+    <poi id="t14" type="tree" color="0.1,0.5,0.1" x="188.57" y="15.15"/>
+    <poi id="t15" type="tree" color="0.1,0.5,0.1" x="232.65" y="17.23"/>
+    <poi id="t16" type="tree" color="0.1,0.5,0.1" x="274.57" y="14.31"/>
+    <poi id="t17" type="tree" color="0.1,0.5,0.1" x="0.25" y="-15.22"/>
+    <poi id="t18" type="tree" color="0.1,0.5,0.1" x="31.00" y="-15.91"/>
+    <poi id="t19" type="tree" color="0.1,0.5,0.1" x="67.53" y="-17.59"/>
+    <poi id="t20" type="tree" color="0.1,0.5,0.1" x="98.26" y="-17.38"/>
+    <poi id="t21" type="tree" color="0.1,0.5,0.1" x="140.57" y="-16.23"/>
 </additional>

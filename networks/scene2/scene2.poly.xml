@@ -1,78 +1,31 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Source polygons and POIs (SUMO additional file); edit freely. -->
+<!-- written by ladfn_sumo.evaluation.scenes: scene2: 3 lanes, bend +60 deg, 300 m, ego lane 1; poor 0-70 m, rich 70-180 m right 22.5 m, poor 180-250 m, rich 250-340 m left 23.5 m; van lane -1 gap +2.0 m 8 m/s; van lane +1 gap +6.0 m 8 m/s -->
 <additional>
-    <poly id="bo0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="0.80,-8.13 16.66,-8.13 16.66,-22.25 0.80,-22.25">
-        <param key="height" value="12.2"/>
-    </poly>
-    <poly id="bo1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="22.44,-9.01 41.36,-9.01 41.36,-21.84 22.44,-21.84">
-        <param key="height" value="21.9"/>
-    </poly>
-    <poly id="bo2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="45.01,-7.65 58.47,-7.65 58.47,-21.55 45.01,-21.55">
-        <param key="height" value="15.6"/>
-    </poly>
-    <poly id="bo3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="67.43,-8.05 86.66,-8.05 86.66,-18.86 67.43,-18.86">
-        <param key="height" value="16.3"/>
-    </poly>
-    <poly id="bo4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="96.02,-7.23 107.41,-5.98 108.84,-18.96 97.44,-20.21">
-        <param key="height" value="8.8"/>
-    </poly>
-    <poly id="bo5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="114.49,-4.91 125.54,-2.72 127.61,-13.08 116.56,-15.28">
-        <param key="height" value="15.3"/>
-    </poly>
-    <poly id="bo6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="132.73,-0.90 151.45,5.45 156.24,-8.65 137.52,-15.00">
-        <param key="height" value="12.1"/>
-    </poly>
-    <poly id="bo7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="156.02,9.89 172.29,17.91 177.30,7.76 161.03,-0.26">
-        <param key="height" value="10.0"/>
-    </poly>
-    <poly id="bo8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="179.24,23.22 188.71,30.16 194.79,21.86 185.32,14.92">
-        <param key="height" value="10.3"/>
-    </poly>
-    <poly id="bo9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="192.47,34.93 204.22,45.23 213.82,34.28 202.08,23.97">
-        <param key="height" value="12.9"/>
-    </poly>
-    <poly id="bo10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="208.59,52.66 216.62,62.66 226.57,54.67 218.55,44.67">
-        <param key="height" value="21.8"/>
-    </poly>
-    <poly id="bo11" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="220.93,67.26 231.07,82.43 240.77,75.94 230.64,60.77">
-        <param key="height" value="19.2"/>
-    </poly>
-    <poly id="bo12" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="234.73,89.87 240.12,99.21 249.65,93.71 244.26,84.37">
-        <param key="height" value="16.8"/>
-    </poly>
-    <poly id="bo13" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="241.47,103.96 249.85,118.47 259.79,112.73 251.41,98.22">
-        <param key="height" value="12.5"/>
-    </poly>
-    <poly id="bo14" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="251.95,121.54 257.15,130.54 269.40,123.46 264.21,114.46">
-        <param key="height" value="20.6"/>
-    </poly>
-    <poly id="bo15" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="261.05,136.09 270.51,152.47 281.46,146.14 272.01,129.76">
-        <param key="height" value="9.6"/>
-    </poly>
-    <poly id="bo16" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="272.84,157.64 282.09,173.67 293.40,167.14 284.14,151.11">
-        <param key="height" value="8.9"/>
-    </poly>
-    <poly id="bo17" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="286.06,180.67 291.47,190.05 304.11,182.75 298.69,173.37">
-        <param key="height" value="8.9"/>
-    </poly>
-    <poi id="ti0" type="tree" color="0.1,0.5,0.1" x="2.52" y="10.70"/>
-    <poi id="ti1" type="tree" color="0.1,0.5,0.1" x="18.59" y="11.14"/>
-    <poi id="ti2" type="tree" color="0.1,0.5,0.1" x="42.17" y="13.35"/>
-    <poi id="ti3" type="tree" color="0.1,0.5,0.1" x="65.66" y="11.35"/>
-    <poi id="ti4" type="tree" color="0.1,0.5,0.1" x="83.49" y="11.86"/>
-    <poi id="ti5" type="tree" color="0.1,0.5,0.1" x="98.32" y="12.70"/>
-    <poi id="ti6" type="tree" color="0.1,0.5,0.1" x="117.12" y="15.91"/>
-    <poi id="ti7" type="tree" color="0.1,0.5,0.1" x="131.30" y="19.42"/>
-    <poi id="ti8" type="tree" color="0.1,0.5,0.1" x="147.49" y="28.44"/>
-    <poi id="ti9" type="tree" color="0.1,0.5,0.1" x="162.53" y="34.83"/>
-    <poi id="ti10" type="tree" color="0.1,0.5,0.1" x="174.70" y="48.67"/>
-    <poi id="ti11" type="tree" color="0.1,0.5,0.1" x="189.86" y="60.73"/>
-    <poi id="ti12" type="tree" color="0.1,0.5,0.1" x="201.81" y="74.76"/>
-    <poi id="ti13" type="tree" color="0.1,0.5,0.1" x="212.71" y="91.40"/>
-    <poi id="ti14" type="tree" color="0.1,0.5,0.1" x="224.16" y="113.32"/>
-    <poi id="ti15" type="tree" color="0.1,0.5,0.1" x="236.51" y="131.59"/>
-    <poi id="ti16" type="tree" color="0.1,0.5,0.1" x="245.40" y="147.70"/>
-    <poi id="ti17" type="tree" color="0.1,0.5,0.1" x="251.82" y="162.73"/>
-    <poi id="ti18" type="tree" color="0.1,0.5,0.1" x="262.80" y="181.68"/>
-    <poi id="ti19" type="tree" color="0.1,0.5,0.1" x="271.00" y="197.65"/>
+    <poly id="b0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="107.01,-2.93 109.21,-2.10 111.40,-1.27 113.58,-0.41 115.89,0.51 118.06,1.40 120.22,2.31 125.11,-8.99 122.87,-9.93 120.62,-10.85 118.15,-11.84 115.89,-12.73 113.62,-13.60 111.35,-14.45"><param key="height" value="10.3"/></poly>
+    <poly id="b1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="123.00,2.71 125.14,3.65 127.28,4.60 129.40,5.57 131.52,6.56 133.63,7.56 138.17,-1.83 136.00,-2.86 133.81,-3.88 131.62,-4.88 129.42,-5.87 127.21,-6.83"><param key="height" value="13.1"/></poly>
+    <poly id="b2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="137.89,10.54 139.99,11.59 142.07,12.67 144.15,13.75 146.22,14.86 148.28,15.98 150.33,17.11 152.38,18.26 154.55,19.51 160.29,9.80 157.99,8.47 155.87,7.29 153.75,6.11 151.62,4.95 149.48,3.81 147.33,2.69 145.18,1.58 143.01,0.49"><param key="height" value="12.9"/></poly>
+    <poly id="b3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="157.41,19.71 159.55,20.98 161.67,22.27 163.79,23.57 165.90,24.90 168.13,26.33 174.45,16.73 172.09,15.21 169.91,13.85 167.73,12.50 165.53,11.17 163.33,9.85"><param key="height" value="11.5"/></poly>
+    <poly id="b4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="171.35,28.25 173.32,29.57 175.41,30.99 177.35,32.34 179.29,33.70 181.21,35.08 183.13,36.47 191.45,25.26 189.46,23.81 187.46,22.38 185.44,20.96 183.42,19.56 181.16,18.02 179.12,16.65"><param key="height" value="17.4"/></poly>
+    <poly id="b5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="185.63,40.11 187.50,41.53 189.36,42.96 191.21,44.41 193.05,45.87 194.87,47.35 201.74,38.99 199.85,37.47 197.96,35.96 196.05,34.47 194.13,32.99 192.20,31.52"><param key="height" value="20.7"/></poly>
+    <poly id="b6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="196.73,48.77 198.66,50.38 200.45,51.90 202.24,53.44 204.01,54.99 205.77,56.55 212.59,49.04 210.77,47.43 208.95,45.83 207.11,44.25 205.26,42.68 203.23,40.98"><param key="height" value="12.3"/></poly>
+    <poly id="b7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="218.87,140.11 220.00,141.82 221.11,143.53 222.22,145.24 223.22,146.83 224.30,148.57 225.36,150.31 226.41,152.06 216.08,158.07 215.08,156.39 214.06,154.72 213.02,153.06 212.11,151.61 211.05,149.96 209.98,148.32 208.90,146.69"><param key="height" value="17.1"/></poly>
+    <poly id="b8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="227.37,154.96 228.30,156.58 229.30,158.35 230.28,160.12 231.25,161.91 232.21,163.70 220.55,169.74 219.64,168.03 218.71,166.33 217.77,164.63 216.82,162.94 215.98,161.48"><param key="height" value="19.1"/></poly>
+    <poly id="b9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="233.84,166.76 234.73,168.50 235.60,170.25 236.46,172.01 237.30,173.77 238.14,175.54 238.95,177.31 239.76,179.09 240.55,180.88 229.14,185.82 228.39,184.11 227.62,182.41 226.83,180.71 226.04,179.02 225.23,177.34 224.41,175.66 223.57,173.99 222.73,172.32"><param key="height" value="14.7"/></poly>
+    <poly id="b10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="242.26,184.82 243.05,186.73 243.83,188.64 244.59,190.56 245.34,192.48 246.07,194.41 246.78,196.35 235.55,200.39 234.86,198.54 234.16,196.69 233.44,194.84 232.71,193.00 231.97,191.16 231.21,189.33"><param key="height" value="10.8"/></poly>
+    <poly id="b11" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="247.49,199.05 248.14,200.91 248.77,202.77 249.39,204.64 250.00,206.51 250.59,208.39 251.17,210.27 251.74,212.16 252.24,213.89 239.67,217.35 239.21,215.80 238.67,214.00 238.12,212.20 237.56,210.41 236.98,208.63 236.38,206.84 235.78,205.07 235.16,203.29"><param key="height" value="21.5"/></poly>
+    <poi id="t12" type="tree" color="0.1,0.5,0.1" x="22.33" y="16.52"/>
+    <poi id="t13" type="tree" color="0.1,0.5,0.1" x="51.04" y="19.99"/>
+    <poi id="t14" type="tree" color="0.1,0.5,0.1" x="90.55" y="32.92"/>
+    <poi id="t15" type="tree" color="0.1,0.5,0.1" x="127.95" y="46.26"/>
+    <poi id="t16" type="tree" color="0.1,0.5,0.1" x="157.02" y="63.83"/>
+    <poi id="t17" type="tree" color="0.1,0.5,0.1" x="182.59" y="84.50"/>
+    <poi id="t18" type="tree" color="0.1,0.5,0.1" x="206.04" y="110.85"/>
+    <poi id="t19" type="tree" color="0.1,0.5,0.1" x="17.86" y="-17.14"/>
+    <poi id="t20" type="tree" color="0.1,0.5,0.1" x="59.78" y="-9.30"/>
+    <poi id="t21" type="tree" color="0.1,0.5,0.1" x="92.41" y="-1.13"/>
+    <poi id="t22" type="tree" color="0.1,0.5,0.1" x="218.62" y="75.29"/>
+    <poi id="t23" type="tree" color="0.1,0.5,0.1" x="245.46" y="106.55"/>
+    <poi id="t24" type="tree" color="0.1,0.5,0.1" x="262.12" y="138.29"/>
+    <poi id="t25" type="tree" color="0.1,0.5,0.1" x="279.86" y="169.52"/>
+    <poi id="t26" type="tree" color="0.1,0.5,0.1" x="291.51" y="211.83"/>
 </additional>

@@ -1,86 +1,33 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Source polygons and POIs (SUMO additional file); edit freely. -->
+<!-- written by ladfn_sumo.evaluation.scenes: scene4: 3 lanes, straight, 350 m, ego lane 1; rich 0-100 m right 23 m, poor 100-250 m, rich 250-350 m left 23 m; static -->
 <additional>
-    <poly id="an0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="-6.65,10.44 13.04,10.44 13.04,21.73 -6.65,21.73">
-        <param key="height" value="11.1"/>
-    </poly>
-    <poly id="an1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="20.46,9.67 36.24,9.67 36.24,23.54 20.46,23.54">
-        <param key="height" value="23.0"/>
-    </poly>
-    <poly id="an2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="43.77,10.42 55.83,10.42 55.83,16.21 65.33,16.21 65.33,21.73 43.77,21.73">
-        <param key="height" value="17.2"/>
-    </poly>
-    <poly id="an3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="71.70,11.93 85.42,11.93 85.42,26.12 71.70,26.12">
-        <param key="height" value="10.0"/>
-    </poly>
-    <poly id="an4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="89.56,11.67 106.03,11.67 106.03,25.96 89.56,25.96">
-        <param key="height" value="23.0"/>
-    </poly>
-    <poly id="an5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="111.30,10.85 120.00,10.85 120.00,25.03 111.30,25.03">
-        <param key="height" value="16.8"/>
-    </poly>
-    <poly id="as0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="-9.81,-11.74 3.72,-11.74 3.72,-24.13 -9.81,-24.13">
-        <param key="height" value="14.0"/>
-    </poly>
-    <poly id="as1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="8.83,-9.80 24.09,-9.80 24.09,-23.46 8.83,-23.46">
-        <param key="height" value="17.1"/>
-    </poly>
-    <poly id="as2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="31.56,-11.60 52.23,-11.60 52.23,-27.50 31.56,-27.50">
-        <param key="height" value="15.9"/>
-    </poly>
-    <poly id="as3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="55.67,-10.50 66.40,-10.50 66.40,-19.74 75.35,-19.74 75.35,-26.42 55.67,-26.42">
-        <param key="height" value="13.8"/>
-    </poly>
-    <poly id="as4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="79.91,-11.94 95.42,-11.94 95.42,-26.69 79.91,-26.69">
-        <param key="height" value="24.1"/>
-    </poly>
-    <poly id="as5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="102.74,-11.34 115.00,-11.34 115.00,-22.95 102.74,-22.95">
-        <param key="height" value="15.2"/>
-    </poly>
-    <poly id="cn0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="281.66,11.96 300.37,11.96 300.37,25.98 281.66,25.98">
-        <param key="height" value="18.5"/>
-    </poly>
-    <poly id="cn1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="306.28,10.75 314.54,10.75 314.54,16.86 320.76,16.86 320.76,23.44 306.28,23.44">
-        <param key="height" value="10.4"/>
-    </poly>
-    <poly id="cn2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="325.25,10.79 341.44,10.79 341.44,22.39 325.25,22.39">
-        <param key="height" value="10.9"/>
-    </poly>
-    <poly id="cn3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="345.95,10.38 360.89,10.38 360.89,22.29 345.95,22.29">
-        <param key="height" value="23.9"/>
-    </poly>
-    <poly id="cn4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="365.42,10.27 374.80,10.27 374.80,18.12 386.52,18.12 386.52,24.11 365.42,24.11">
-        <param key="height" value="21.8"/>
-    </poly>
-    <poly id="cn5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="390.00,11.80 413.82,11.80 413.82,24.76 390.00,24.76">
-        <param key="height" value="20.1"/>
-    </poly>
-    <poly id="cn6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="419.72,11.24 430.00,11.24 430.00,24.68 419.72,24.68">
-        <param key="height" value="16.4"/>
-    </poly>
-    <poly id="cs0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="285.72,-9.64 308.95,-9.64 308.95,-22.32 285.72,-22.32">
-        <param key="height" value="9.5"/>
-    </poly>
-    <poly id="cs1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="313.67,-10.98 336.20,-10.98 336.20,-23.94 313.67,-23.94">
-        <param key="height" value="18.7"/>
-    </poly>
-    <poly id="cs2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="342.30,-9.76 352.85,-9.76 352.85,-24.75 342.30,-24.75">
-        <param key="height" value="23.0"/>
-    </poly>
-    <poly id="cs3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="356.95,-10.43 373.65,-10.43 373.65,-22.56 356.95,-22.56">
-        <param key="height" value="23.3"/>
-    </poly>
-    <poly id="cs4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="382.48,-9.90 391.97,-9.90 391.97,-16.65 401.77,-16.65 401.77,-23.95 382.48,-23.95">
-        <param key="height" value="11.5"/>
-    </poly>
-    <poly id="cs5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="406.00,-11.59 428.10,-11.59 428.10,-22.32 406.00,-22.32">
-        <param key="height" value="14.9"/>
-    </poly>
-    <poi id="tn0" type="tree" color="0.1,0.5,0.1" x="140.64" y="16.56"/>
-    <poi id="tn1" type="tree" color="0.1,0.5,0.1" x="199.51" y="12.11"/>
-    <poi id="tn2" type="tree" color="0.1,0.5,0.1" x="243.27" y="14.25"/>
-    <poi id="ts0" type="tree" color="0.1,0.5,0.1" x="138.64" y="-16.93"/>
-    <poi id="ts1" type="tree" color="0.1,0.5,0.1" x="179.96" y="-12.91"/>
-    <poi id="ts2" type="tree" color="0.1,0.5,0.1" x="220.85" y="-12.89"/>
-    <poi id="ts3" type="tree" color="0.1,0.5,0.1" x="262.77" y="-15.96"/>
+    <poly id="b0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="31.35,-22.58 33.54,-22.58 35.72,-22.58 37.91,-22.58 40.10,-22.58 42.29,-22.58 44.48,-22.58 44.48,-34.89 42.29,-34.89 40.10,-34.89 37.91,-34.89 35.72,-34.89 33.54,-34.89 31.35,-34.89"><param key="height" value="10.3"/></poly>
+    <poly id="b1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="47.03,-23.30 49.21,-23.30 51.38,-23.30 53.56,-23.30 55.74,-23.30 57.92,-23.30 57.92,-33.73 55.74,-33.73 53.56,-33.73 51.38,-33.73 49.21,-33.73 47.03,-33.73"><param key="height" value="13.1"/></poly>
+    <poly id="b2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="62.59,-22.37 64.78,-22.37 66.97,-22.37 69.16,-22.37 71.36,-22.37 73.55,-22.37 75.74,-22.37 77.93,-22.37 80.12,-22.37 80.12,-33.65 77.93,-33.65 75.74,-33.65 73.55,-33.65 71.36,-33.65 69.16,-33.65 66.97,-33.65 64.78,-33.65 62.59,-33.65"><param key="height" value="12.9"/></poly>
+    <poly id="b3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="82.53,-23.77 84.85,-23.77 87.18,-23.77 89.50,-23.77 91.83,-23.77 94.15,-23.77 94.15,-35.27 91.83,-35.27 89.50,-35.27 87.18,-35.27 84.85,-35.27 82.53,-35.27"><param key="height" value="11.5"/></poly>
+    <poly id="b4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="97.74,-23.93 99.94,-23.93 102.14,-23.93 104.35,-23.93 106.55,-23.93 108.75,-23.93 110.96,-23.93 110.96,-37.89 108.75,-37.89 106.55,-37.89 104.35,-37.89 102.14,-37.89 99.94,-37.89 97.74,-37.89"><param key="height" value="17.4"/></poly>
+    <poly id="b5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="114.83,-22.38 117.03,-22.38 119.22,-22.38 121.41,-22.38 123.61,-22.38 125.80,-22.38 125.80,-33.19 123.61,-33.19 121.41,-33.19 119.22,-33.19 117.03,-33.19 114.83,-33.19"><param key="height" value="20.7"/></poly>
+    <poly id="b6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="280.38,22.61 282.43,22.61 284.49,22.61 286.55,22.61 288.61,22.61 290.67,22.61 290.67,33.77 288.61,33.77 286.55,33.77 284.49,33.77 282.43,33.77 280.38,33.77"><param key="height" value="21.7"/></poly>
+    <poly id="b7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="293.96,22.68 296.16,22.68 298.37,22.68 300.57,22.68 302.77,22.68 304.98,22.68 307.18,22.68 309.38,22.68 309.38,34.62 307.18,34.62 304.98,34.62 302.77,34.62 300.57,34.62 298.37,34.62 296.16,34.62 293.96,34.62"><param key="height" value="17.1"/></poly>
+    <poly id="b8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="312.54,23.31 314.73,23.31 316.93,23.31 319.13,23.31 321.33,23.31 323.52,23.31 323.52,36.43 321.33,36.43 319.13,36.43 316.93,36.43 314.73,36.43 312.54,36.43"><param key="height" value="19.1"/></poly>
+    <poly id="b9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="327.32,23.27 329.44,23.27 331.56,23.27 333.69,23.27 335.81,23.27 337.93,23.27 340.05,23.27 342.17,23.27 344.29,23.27 344.29,35.70 342.17,35.70 340.05,35.70 337.93,35.70 335.81,35.70 333.69,35.70 331.56,35.70 329.44,35.70 327.32,35.70"><param key="height" value="14.7"/></poly>
+    <poly id="b10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="349.08,23.25 351.31,23.25 353.54,23.25 355.77,23.25 358.00,23.25 360.23,23.25 362.46,23.25 362.46,35.19 360.23,35.19 358.00,35.19 355.77,35.19 353.54,35.19 351.31,35.19 349.08,35.19"><param key="height" value="10.8"/></poly>
+    <poly id="b11" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="365.57,23.79 367.63,23.79 369.69,23.79 371.76,23.79 373.82,23.79 375.88,23.79 377.94,23.79 380.00,23.79 380.00,36.83 377.94,36.83 375.88,36.83 373.82,36.83 371.76,36.83 369.69,36.83 367.63,36.83 365.57,36.83"><param key="height" value="21.5"/></poly>
+    <poi id="t12" type="tree" color="0.1,0.5,0.1" x="23.72" y="15.60"/>
+    <poi id="t13" type="tree" color="0.1,0.5,0.1" x="54.36" y="15.15"/>
+    <poi id="t14" type="tree" color="0.1,0.5,0.1" x="98.43" y="17.23"/>
+    <poi id="t15" type="tree" color="0.1,0.5,0.1" x="140.35" y="14.31"/>
+    <poi id="t16" type="tree" color="0.1,0.5,0.1" x="176.11" y="14.03"/>
+    <poi id="t17" type="tree" color="0.1,0.5,0.1" x="210.69" y="14.20"/>
+    <poi id="t18" type="tree" color="0.1,0.5,0.1" x="247.85" y="15.74"/>
+    <poi id="t19" type="tree" color="0.1,0.5,0.1" x="407.02" y="16.23"/>
+    <poi id="t20" type="tree" color="0.1,0.5,0.1" x="20.66" y="-15.28"/>
+    <poi id="t21" type="tree" color="0.1,0.5,0.1" x="154.68" y="-14.34"/>
+    <poi id="t22" type="tree" color="0.1,0.5,0.1" x="198.32" y="-17.49"/>
+    <poi id="t23" type="tree" color="0.1,0.5,0.1" x="237.08" y="-17.87"/>
+    <poi id="t24" type="tree" color="0.1,0.5,0.1" x="270.90" y="-14.63"/>
+    <poi id="t25" type="tree" color="0.1,0.5,0.1" x="304.88" y="-16.84"/>
+    <poi id="t26" type="tree" color="0.1,0.5,0.1" x="346.57" y="-14.44"/>
+    <poi id="t27" type="tree" color="0.1,0.5,0.1" x="384.50" y="-14.24"/>
+    <poi id="t28" type="tree" color="0.1,0.5,0.1" x="427.15" y="-16.73"/>
 </additional>

@@ -1,6 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Scene 5: four lanes; buildings on the left, a wood on the right, with gaps on both sides. -->
 <nodes>
-    <node id="west" x="0" y="0"/>
-    <node id="east" x="480" y="0"/>
+    <node id="a" x="0.00" y="0.00"/>
+    <node id="b" x="480.00" y="0.00"/>
 </nodes>

@@ -1,78 +1,38 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Source polygons and POIs (SUMO additional file); edit freely. -->
+<!-- written by ladfn_sumo.evaluation.scenes: scene5: 4 lanes, straight, 400 m, ego lane 1; rich 0-100 m left 22.5 m, poor 100-220 m, rich 220-320 m right 23.5 m, poor 320-400 m; van lane +1 gap +3.0 m 8 m/s; van lane -1 gap +7.0 m 8 m/s -->
 <additional>
-    <poly id="bn0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="-7.45,12.29 6.32,12.29 6.32,17.67 16.43,17.67 16.43,22.87 -7.45,22.87">
-        <param key="height" value="17.6"/>
-    </poly>
-    <poly id="bn1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="23.11,11.80 29.62,11.80 29.62,18.50 37.10,18.50 37.10,25.13 23.11,25.13">
-        <param key="height" value="21.5"/>
-    </poly>
-    <poly id="bn2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="42.84,13.14 59.76,13.14 59.76,26.75 42.84,26.75">
-        <param key="height" value="22.4"/>
-    </poly>
-    <poly id="bn3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="67.57,13.11 82.89,13.11 82.89,25.22 67.57,25.22">
-        <param key="height" value="12.7"/>
-    </poly>
-    <poly id="bn4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="88.15,12.83 107.10,12.83 107.10,24.92 88.15,24.92">
-        <param key="height" value="20.5"/>
-    </poly>
-    <poly id="bn5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="113.95,11.86 123.59,11.86 123.59,17.07 132.81,17.07 132.81,23.88 113.95,23.88">
-        <param key="height" value="20.2"/>
-    </poly>
-    <poly id="bn6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="139.37,11.69 151.19,11.69 151.19,19.44 161.41,19.44 161.41,26.82 139.37,26.82">
-        <param key="height" value="14.4"/>
-    </poly>
-    <poly id="bm0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="242.90,13.37 248.72,13.37 248.72,22.38 256.47,22.38 256.47,28.88 242.90,28.88">
-        <param key="height" value="19.4"/>
-    </poly>
-    <poly id="bm1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="260.04,11.99 280.36,11.99 280.36,22.06 260.04,22.06">
-        <param key="height" value="13.4"/>
-    </poly>
-    <poly id="bm2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="285.23,13.47 298.25,13.47 298.25,23.60 285.23,23.60">
-        <param key="height" value="14.0"/>
-    </poly>
-    <poly id="bm3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="301.45,11.79 312.66,11.79 312.66,23.37 301.45,23.37">
-        <param key="height" value="22.1"/>
-    </poly>
-    <poly id="bm4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="321.61,12.77 334.02,12.77 334.02,18.36 344.97,18.36 344.97,26.50 321.61,26.50">
-        <param key="height" value="12.6"/>
-    </poly>
-    <poly id="bm5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="352.38,11.51 374.88,11.51 374.88,26.34 352.38,26.34">
-        <param key="height" value="13.2"/>
-    </poly>
-    <poly id="bm6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="380.63,13.79 401.06,13.79 401.06,29.46 380.63,29.46">
-        <param key="height" value="13.4"/>
-    </poly>
-    <poly id="bm7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="407.81,13.55 428.79,13.55 428.79,26.83 407.81,26.83">
-        <param key="height" value="20.6"/>
-    </poly>
-    <poly id="bm8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="434.21,11.36 444.51,11.36 444.51,24.05 434.21,24.05">
-        <param key="height" value="23.8"/>
-    </poly>
-    <poly id="bm9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="449.25,12.93 458.13,12.93 458.13,19.33 469.61,19.33 469.61,25.66 449.25,25.66">
-        <param key="height" value="22.0"/>
-    </poly>
-    <poly id="bm10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="477.30,13.74 490.00,13.74 490.00,27.64 477.30,27.64">
-        <param key="height" value="16.3"/>
-    </poly>
-    <poly id="wood1" type="forest" color="0.2,0.6,0.2" fill="1" layer="0" shape="20.00,-11.50 160.00,-11.50 160.00,-30.00 20.00,-30.00"/>
-    <poly id="wood2" type="forest" color="0.2,0.6,0.2" fill="1" layer="0" shape="300.00,-11.50 470.00,-11.50 470.00,-28.00 300.00,-28.00"/>
-    <poi id="ts0" type="tree" color="0.1,0.5,0.1" x="176.93" y="-14.20"/>
-    <poi id="ts1" type="tree" color="0.1,0.5,0.1" x="197.37" y="-14.45"/>
-    <poi id="ts2" type="tree" color="0.1,0.5,0.1" x="223.65" y="-14.36"/>
-    <poi id="ts3" type="tree" color="0.1,0.5,0.1" x="246.61" y="-15.97"/>
-    <poi id="ts4" type="tree" color="0.1,0.5,0.1" x="268.24" y="-15.54"/>
-    <poi id="ts5" type="tree" color="0.1,0.5,0.1" x="292.82" y="-15.64"/>
-    <poi id="ln0" type="lamp" color="0.3,0.3,0.3" x="12.00" y="9.40"/>
-    <poi id="ln1" type="lamp" color="0.3,0.3,0.3" x="52.00" y="9.40"/>
-    <poi id="ln2" type="lamp" color="0.3,0.3,0.3" x="92.00" y="9.40"/>
-    <poi id="ln3" type="lamp" color="0.3,0.3,0.3" x="132.00" y="9.40"/>
-    <poi id="ln4" type="lamp" color="0.3,0.3,0.3" x="172.00" y="9.40"/>
-    <poi id="ln5" type="lamp" color="0.3,0.3,0.3" x="212.00" y="9.40"/>
-    <poi id="ln6" type="lamp" color="0.3,0.3,0.3" x="252.00" y="9.40"/>
-    <poi id="ln7" type="lamp" color="0.3,0.3,0.3" x="292.00" y="9.40"/>
-    <poi id="ln8" type="lamp" color="0.3,0.3,0.3" x="332.00" y="9.40"/>
-    <poi id="ln9" type="lamp" color="0.3,0.3,0.3" x="372.00" y="9.40"/>
-    <poi id="ln10" type="lamp" color="0.3,0.3,0.3" x="412.00" y="9.40"/>
-    <poi id="ln11" type="lamp" color="0.3,0.3,0.3" x="452.00" y="9.40"/>
+    <poly id="b0" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="31.35,22.08 33.54,22.08 35.72,22.08 37.91,22.08 40.10,22.08 42.29,22.08 44.48,22.08 44.48,34.39 42.29,34.39 40.10,34.39 37.91,34.39 35.72,34.39 33.54,34.39 31.35,34.39"><param key="height" value="10.3"/></poly>
+    <poly id="b1" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="47.03,22.80 49.21,22.80 51.38,22.80 53.56,22.80 55.74,22.80 57.92,22.80 57.92,33.23 55.74,33.23 53.56,33.23 51.38,33.23 49.21,33.23 47.03,33.23"><param key="height" value="13.1"/></poly>
+    <poly id="b2" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="62.59,22.00 64.78,22.00 66.97,22.00 69.16,22.00 71.36,22.00 73.55,22.00 75.74,22.00 77.93,22.00 80.12,22.00 80.12,33.28 77.93,33.28 75.74,33.28 73.55,33.28 71.36,33.28 69.16,33.28 66.97,33.28 64.78,33.28 62.59,33.28"><param key="height" value="12.9"/></poly>
+    <poly id="b3" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="82.53,23.27 84.85,23.27 87.18,23.27 89.50,23.27 91.83,23.27 94.15,23.27 94.15,34.77 91.83,34.77 89.50,34.77 87.18,34.77 84.85,34.77 82.53,34.77"><param key="height" value="11.5"/></poly>
+    <poly id="b4" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="97.74,23.43 99.94,23.43 102.14,23.43 104.35,23.43 106.55,23.43 108.75,23.43 110.96,23.43 110.96,37.39 108.75,37.39 106.55,37.39 104.35,37.39 102.14,37.39 99.94,37.39 97.74,37.39"><param key="height" value="17.4"/></poly>
+    <poly id="b5" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="114.83,22.00 117.03,22.00 119.22,22.00 121.41,22.00 123.61,22.00 125.80,22.00 125.80,32.81 123.61,32.81 121.41,32.81 119.22,32.81 117.03,32.81 114.83,32.81"><param key="height" value="20.7"/></poly>
+    <poly id="b6" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="250.38,-23.11 252.43,-23.11 254.49,-23.11 256.55,-23.11 258.61,-23.11 260.67,-23.11 260.67,-34.27 258.61,-34.27 256.55,-34.27 254.49,-34.27 252.43,-34.27 250.38,-34.27"><param key="height" value="21.7"/></poly>
+    <poly id="b7" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="263.96,-23.18 266.16,-23.18 268.37,-23.18 270.57,-23.18 272.77,-23.18 274.98,-23.18 277.18,-23.18 279.38,-23.18 279.38,-35.12 277.18,-35.12 274.98,-35.12 272.77,-35.12 270.57,-35.12 268.37,-35.12 266.16,-35.12 263.96,-35.12"><param key="height" value="17.1"/></poly>
+    <poly id="b8" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="282.54,-23.81 284.73,-23.81 286.93,-23.81 289.13,-23.81 291.33,-23.81 293.52,-23.81 293.52,-36.93 291.33,-36.93 289.13,-36.93 286.93,-36.93 284.73,-36.93 282.54,-36.93"><param key="height" value="19.1"/></poly>
+    <poly id="b9" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="297.32,-23.77 299.44,-23.77 301.56,-23.77 303.69,-23.77 305.81,-23.77 307.93,-23.77 310.05,-23.77 312.17,-23.77 314.29,-23.77 314.29,-36.20 312.17,-36.20 310.05,-36.20 307.93,-36.20 305.81,-36.20 303.69,-36.20 301.56,-36.20 299.44,-36.20 297.32,-36.20"><param key="height" value="14.7"/></poly>
+    <poly id="b10" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="319.08,-23.75 321.31,-23.75 323.54,-23.75 325.77,-23.75 328.00,-23.75 330.23,-23.75 332.46,-23.75 332.46,-35.69 330.23,-35.69 328.00,-35.69 325.77,-35.69 323.54,-35.69 321.31,-35.69 319.08,-35.69"><param key="height" value="10.8"/></poly>
+    <poly id="b11" type="building" color="0.55,0.55,0.6" fill="1" layer="1" shape="335.57,-24.00 337.63,-24.00 339.69,-24.00 341.76,-24.00 343.82,-24.00 345.88,-24.00 347.94,-24.00 350.00,-24.00 350.00,-37.04 347.94,-37.04 345.88,-37.04 343.82,-37.04 341.76,-37.04 339.69,-37.04 337.63,-37.04 335.57,-37.04"><param key="height" value="21.5"/></poly>
+    <poi id="t12" type="tree" color="0.1,0.5,0.1" x="23.72" y="15.60"/>
+    <poi id="t13" type="tree" color="0.1,0.5,0.1" x="132.73" y="17.23"/>
+    <poi id="t14" type="tree" color="0.1,0.5,0.1" x="174.65" y="14.31"/>
+    <poi id="t15" type="tree" color="0.1,0.5,0.1" x="210.41" y="14.03"/>
+    <poi id="t16" type="tree" color="0.1,0.5,0.1" x="244.99" y="14.20"/>
+    <poi id="t17" type="tree" color="0.1,0.5,0.1" x="282.15" y="15.74"/>
+    <poi id="t18" type="tree" color="0.1,0.5,0.1" x="325.61" y="14.20"/>
+    <poi id="t19" type="tree" color="0.1,0.5,0.1" x="368.28" y="17.28"/>
+    <poi id="t20" type="tree" color="0.1,0.5,0.1" x="406.63" y="17.67"/>
+    <poi id="t21" type="tree" color="0.1,0.5,0.1" x="446.97" y="15.28"/>
+    <poi id="t22" type="tree" color="0.1,0.5,0.1" x="478.88" y="15.62"/>
+    <poi id="t23" type="tree" color="0.1,0.5,0.1" x="9.11" y="-14.34"/>
+    <poi id="t24" type="tree" color="0.1,0.5,0.1" x="52.75" y="-17.49"/>
+    <poi id="t25" type="tree" color="0.1,0.5,0.1" x="91.51" y="-17.87"/>
+    <poi id="t26" type="tree" color="0.1,0.5,0.1" x="125.33" y="-14.63"/>
+    <poi id="t27" type="tree" color="0.1,0.5,0.1" x="159.31" y="-16.84"/>
+    <poi id="t28" type="tree" color="0.1,0.5,0.1" x="201.00" y="-14.44"/>
+    <poi id="t29" type="tree" color="0.1,0.5,0.1" x="238.93" y="-14.24"/>
+    <poi id="t30" type="tree" color="0.1,0.5,0.1" x="363.53" y="-17.16"/>
+    <poi id="t31" type="tree" color="0.1,0.5,0.1" x="396.96" y="-16.89"/>
+    <poi id="t32" type="tree" color="0.1,0.5,0.1" x="437.54" y="-17.87"/>
+    <poi id="t33" type="tree" color="0.1,0.5,0.1" x="475.52" y="-14.28"/>
 </additional>

@@ -117,3 +117,20 @@ def test_the_paper_scenes_follow_the_rules_and_section_vi_b():
     assert not paper["scene1"].traffic and not paper["scene4"].traffic  # static
     assert all(1 <= len(paper[n].traffic) <= 2 for n in ("scene2", "scene3", "scene5"))  # up to two moving vehicles
     assert sum(bool(layout.curve_deg) for layout in paper.values()) >= 1
+
+
+def test_the_shipped_scenes_are_the_paper_layouts_written_by_the_rules(tmp_path):
+    """scenarios/scene1..5 and networks/scene1..5 are what ``generate_scenes.py --paper --install``
+    writes from scenes.PAPER, file for file (the net: its road's geometry, netconvert's header aside)."""
+    tool = benchmark.netconvert()
+    for name, layout in scenes.PAPER.items():
+        scenes.write(layout, tmp_path / name, tool)
+        shipped = ROOT / "networks" / name
+        for suffix in ("nod.xml", "edg.xml", "poly.xml"):
+            assert (tmp_path / name / f"{name}.{suffix}").read_text() == (shipped / f"{name}.{suffix}").read_text(), \
+                f"{name}.{suffix}"
+        assert (tmp_path / name / f"{name}.rou.xml").read_text() == (ROOT / "scenarios" / f"{name}.rou.xml").read_text()
+        ours, theirs = (sumolib.net.readNet(str(p)).getEdge("road").getLanes() for p in
+                        (tmp_path / name / f"{name}.net.xml", shipped / f"{name}.net.xml"))
+        assert [lane.getShape() for lane in ours] == [lane.getShape() for lane in theirs]
+        assert load_scenario(ROOT / "scenarios" / f"{name}.sumocfg").run_length == layout.run_length

@@ -90,7 +90,7 @@ def test_route_frame_of_the_curved_scene_agrees_with_shapely():
 
     from ladfn_sumo.simulation.network import load_network, route_frame
 
-    scenario = load_scenario(ROOT / "scenarios" / "scene2.sumocfg")
+    scenario = load_scenario(ROOT / "scenarios" / "v1" / "scene2.sumocfg")
     frame = route_frame(load_network(scenario.net_file), scenario.ego_route, scenario.net_file)
     line = shapely.LineString(frame.points)
     rng = np.random.default_rng(0)
