@@ -1,0 +1,10 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- written by tools/make_scenario.py: g004: 3 lanes, straight, 264 m, ego lane 1; rich 0-106 m left 22.4 m, poor 106-249 m, rich 249-357 m right 23.3 m; van lane +1 gap -3.8 m 8 m/s; van lane -1 gap +2.3 m 8 m/s -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>
+    <vType id="van_8" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8" speedDev="0" sigma="0.2"/>
+    <route id="ego_route" edges="road"/>
+    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="30" departLane="1" departSpeed="0"><param key="ladfn.ego" value="true"/><param key="ladfn.run_length" value="264.3"/><param key="ladfn.speed" value="8"/></vehicle>
+    <vehicle id="van0" type="van_8" route="ego_route" depart="0" departPos="26.2" departLane="2" departSpeed="0"/>
+    <vehicle id="van1" type="van_8" route="ego_route" depart="0" departPos="32.3" departLane="0" departSpeed="0"/>
+</routes>

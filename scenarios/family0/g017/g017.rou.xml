@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- written by tools/make_scenario.py: g017: 3 lanes, bend -52 deg, 166 m, ego lane 1; rich 0-79 m right 23.7 m, poor 79-207 m; van lane -1 gap +6.1 m 8 m/s -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" height="1.5" maxSpeed="20"/>
+    <vType id="van_8" vClass="delivery" length="5.8" width="2.1" height="2.6" maxSpeed="8" speedDev="0" sigma="0.2"/>
+    <route id="ego_route" edges="road"/>
+    <vehicle id="ego" type="ego_car" route="ego_route" depart="0" departPos="30" departLane="1" departSpeed="0"><param key="ladfn.ego" value="true"/><param key="ladfn.run_length" value="165.9"/><param key="ladfn.speed" value="8"/></vehicle>
+    <vehicle id="van0" type="van_8" route="ego_route" depart="0" departPos="36.1" departLane="0" departSpeed="0"/>
+</routes>
