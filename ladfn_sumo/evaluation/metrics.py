@@ -51,9 +51,11 @@ def reanchored(poses: np.ndarray, k: int) -> np.ndarray:
 
 def after_start(gt: np.ndarray, est: np.ndarray, times: np.ndarray, start: float = START_S) -> DriftMetrics | None:
     """The drift the route makes after the start ramp: both trajectories re-anchored at
-    the first pose at or after ``start`` seconds (the error made before it, translation
-    and heading, removed); None when the run ends before it."""
-    later = np.flatnonzero(np.asarray(times) - times[0] >= start)
+    the first pose at or after ``start`` seconds on the run's clock (``times``: the loop's,
+    rest at 0; the error made before it, translation and heading, removed); None when the
+    run ends before it. At ``START_S`` = ``planner.start_hold`` the anchor is the last pose
+    both methods reach alike (a transient of the first plan's turn would rotate the rest)."""
+    later = np.flatnonzero(np.asarray(times) >= start - 1e-6)
     if len(later) < 2:
         return None
     return drift_metrics(reanchored(gt, int(later[0])), reanchored(est, int(later[0])))

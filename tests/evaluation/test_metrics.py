@@ -93,3 +93,5 @@ def test_after_start_removes_the_error_made_in_the_start():
     est[-1, 1, 3] += 1.0
     assert after_start(gt, est, times, start=1.0).final_drift_m == pytest.approx(1.0, rel=1e-2)
     assert after_start(gt, est, times, start=20.0) is None
+    # on the run's clock, not from the first pose: the loop's first pose is one tick after rest
+    assert after_start(gt, est, times + 0.1, start=1.1).distance_m == pytest.approx(0.8 * 89)
