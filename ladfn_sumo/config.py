@@ -27,7 +27,9 @@ class RunSettings(BaseModel):
     method: Literal["stanley", "ladfn"] = "ladfn"
     filter: bool = False  # the paper's "+F": vehicle points dropped before odometry
     seed: int = 0
-    yc_scale: float = Field(10.0, gt=0.0)  # [m] lateral centroid that maps to y_c = +-1
+    # [m] the lateral centroid that maps to y_c = +-1; None: the road's half width where the ego is (the
+    # paper: +-1 "towards the end of the road"; the MDP scales the ego's y between the same edges)
+    yc_scale: float | None = Field(None, gt=0.0)
     traffic_radius: float = Field(20.0, gt=0.0)  # [m] Stanley matches the speed of traffic this near
     timeout: float | None = Field(None, gt=0.0)  # [s] default: run length / 2 m/s + 30 s
     goal_margin: float = Field(40.0, ge=0.0)  # [m] route needed beyond the goal

@@ -74,6 +74,7 @@ TRACE = {
     "xy_error_m": "|estimate - truth| in the ground plane [m]",
     "yaw_error_deg": "estimated - true yaw [deg]",
     "vehicle_share": "share of the sweep's returns on vehicles (before any filter)",
+    "y_c": "the planner's feature centroid from this sweep's edges (paper's y_c; + = left)",
     "gap_m": "smallest box-to-box gap to a vehicle [m] (empty: none)",
 }
 
@@ -138,7 +139,7 @@ class ClosedLoop:
             clock = _lap(timing, "planner", clock)
             steer = self.stanley.steer(*est_box, true.speed, path)
             accel = speed_command(cfg.speed, true.speed, target_speed)
-            true = bicycle_step(true, steer, accel, dt, cfg.stanley.wheelbase)
+            true = bicycle_step(true, steer, accel, dt, cfg.stanley.wheelbase, cfg.stanley.max_steer_rate)
             clock = _lap(timing, "control", clock)
             tick = sim.tick((true.x, true.y, true.yaw))
             traffic = tick.traffic
@@ -158,10 +159,13 @@ class ClosedLoop:
             est_pose = world_sensor @ invert(mount)
             est_box = (float(est_pose[0, 3]), float(est_pose[1, 3]), yaw_of(est_pose))
             edges = transform_points(world_sensor, scan.points[found.less_sharp])
-            y_c = features.feature_centroid(frame.to_frenet(edges[:, :2])[:, 1], cfg.run.yc_scale) if len(edges) else 0.0
+            (s_est, _), = frame.to_frenet(np.array([est_box[:2]]))
+            road = frame.section(s_est)
+            scale = cfg.run.yc_scale or 0.5 * (road.edge_left - road.edge_right)
+            y_c = features.feature_centroid(frame.to_frenet(edges[:, :2])[:, 1], scale) if len(edges) else 0.0
             record.add(t, self._truth, est, (true.x, true.y), est_box[:2], tick.traffic)
             hits = len(tick.scan.label)
-            record.trace(speed_ms=true.speed, target_ms=target_speed,
+            record.trace(speed_ms=true.speed, target_ms=target_speed, y_c=y_c,
                          vehicle_share=float(np.count_nonzero(tick.scan.label == Label.VEHICLE)) / max(hits, 1))
             if record.count % MAP_EVERY == 1:
                 record.map_add(transform_points(world_sensor, scan.points))
@@ -307,7 +311,7 @@ class _Recorder:
         columns = {"t": times, "s_m": true_frenet[:, 0] - true_frenet[0, 0], "y_m": true_frenet[:, 1],
                    "y_est_m": est_frenet[:, 1], "yaw_rate_deg_s": np.r_[0.0, _yaw_rates(gt, times)],
                    "xy_error_m": drift_over_time(gt, est), "yaw_error_deg": yaw_error}
-        for name in ("speed_ms", "target_ms", "vehicle_share", "gap_m"):
+        for name in ("speed_ms", "target_ms", "vehicle_share", "y_c", "gap_m"):
             columns[name] = np.array([row.get(name, np.nan) for row in self._rows], dtype=float)
         return {name: columns[name] for name in TRACE}
 

@@ -30,10 +30,15 @@ class BicycleState:
     y: float  # [m]
     yaw: float  # [rad]
     speed: float  # [m/s]
+    steer: float = 0.0  # [rad] the road wheels' angle, as the last step left it
 
 
-def bicycle_step(state: BicycleState, steer: float, accel: float, dt: float, wheelbase: float) -> BicycleState:
-    """Kinematic bicycle, centre-of-gravity form: slip angle beta = atan(tan(delta) / 2)."""
+def bicycle_step(state: BicycleState, steer: float, accel: float, dt: float, wheelbase: float,
+                 steer_rate: float = math.inf) -> BicycleState:
+    """Kinematic bicycle, centre-of-gravity form: slip angle beta = atan(tan(delta) / 2).
+    ``steer`` is the commanded angle; the wheels turn towards it at most ``steer_rate``
+    [rad/s] (a steering actuator: a real car cannot step its wheels, and so its yaw rate)."""
+    steer = state.steer + min(max(steer - state.steer, -steer_rate * dt), steer_rate * dt)
     beta = math.atan(0.5 * math.tan(steer))
     speed = max(0.0, state.speed + accel * dt)
     mean = 0.5 * (state.speed + speed)
@@ -42,4 +47,5 @@ def bicycle_step(state: BicycleState, steer: float, accel: float, dt: float, whe
         y=state.y + mean * math.sin(state.yaw + beta) * dt,
         yaw=wrap_angle(state.yaw + mean / (0.5 * wheelbase) * math.sin(beta) * dt),
         speed=speed,
+        steer=steer,
     )

@@ -9,9 +9,10 @@ first (4 flat), and after each pick its +-5 neighbours are suppressed unless a g
 (squared step > 0.05 m^2) separates them. Every point not an edge is "less flat".
 
 ``y_c`` (the paper's feature centroid): the mean lateral position Y of the less-sharp
-edges in the RL frame, divided by ``yc_scale`` (10 m: about where the facades of a
-three-lane street stand) and clipped to [-1, 1]. Positive = left, as Y is; the
-paper's reward only needs y_c and y_e to share a convention.
+edges in the RL frame, divided by the road's half width where the ego is (the paper's
++-1 is "towards the end of the road"; ``run.yc_scale`` sets another scale) and clipped
+to [-1, 1]. Positive = left, as Y is; the paper's reward only needs y_c and y_e to share
+a convention.
 """
 
 from __future__ import annotations

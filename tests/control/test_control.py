@@ -81,3 +81,17 @@ def test_bicycle_goes_straight_and_turns_left_for_positive_steer():
     left = bicycle_step(state, 0.2, 0.0, 0.1, 2.7)
     assert left.y > 0 and left.yaw > 0
     assert speed_command(SpeedConfig(), 0.0, 100.0) == SpeedConfig().max_accel
+
+
+def test_the_wheels_turn_at_most_at_the_steering_rate():
+    state = BicycleState(0.0, 0.0, 0.0, 8.0)
+    angles = []
+    for _ in range(5):
+        state = bicycle_step(state, 0.2, 0.0, 0.1, 2.7, steer_rate=0.35)
+        angles.append(state.steer)
+    assert angles == pytest.approx([0.035, 0.07, 0.105, 0.14, 0.175])
+    # the yaw rate follows the wheels: the first step turns as a 0.035 rad command would, unlimited
+    first = bicycle_step(BicycleState(0.0, 0.0, 0.0, 8.0), 0.2, 0.0, 0.1, 2.7, steer_rate=0.35)
+    assert first.yaw == pytest.approx(bicycle_step(BicycleState(0.0, 0.0, 0.0, 8.0), 0.035, 0.0, 0.1, 2.7).yaw)
+    back = bicycle_step(state, -0.5, 0.0, 0.1, 2.7, steer_rate=0.35)
+    assert back.steer == pytest.approx(0.14)
