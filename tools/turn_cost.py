@@ -1,0 +1,74 @@
+#!/usr/bin/env python
+"""Where a sweep's heading error is made: near the car's turns or away from them.
+
+Reads every run's trace.csv under a sweep folder (tools/reproduce_paper.py --out) and
+splits the yaw error each run accumulates after the start ramp (metrics.START_S) into
+the part made near turns (from 0.5 s before to 2 s after any tick whose true yaw rate
+exceeds --rate) and the rest; the heading error is what turns position error into a
+growing drift, and odometry never takes it back.
+
+    python tools/turn_cost.py results/paper
+    python tools/turn_cost.py results/family0 --rate 3
+
+Prints a table: per scene and method, the mean over its runs of |yaw error made near
+turns| and |made elsewhere| [deg], the share of the time near turns, and the mean
+|final yaw error| [deg].
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from ladfn_sumo.errors import fail  # noqa: E402
+from ladfn_sumo.evaluation.metrics import START_S  # noqa: E402
+
+BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near it
+
+
+def split(trace: Path, rate: float) -> tuple[float, float, float, float]:
+    """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|)."""
+    data = np.genfromtxt(trace, delimiter=",", names=True)
+    t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
+    near = np.zeros(len(t), dtype=bool)
+    for k in np.flatnonzero(np.abs(yaw_rate) > rate):
+        near[max(0, k - BEFORE):k + AFTER + 1] = True
+    change, later = np.diff(error), t[1:] >= START_S
+    if not later.any():
+        return 0.0, 0.0, 0.0, abs(float(error[-1]))
+    return (abs(float(change[near[1:] & later].sum())), abs(float(change[~near[1:] & later].sum())),
+            float(near[1:][later].mean()), abs(float(error[-1])))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep", type=Path, help="a sweep's --out folder (its run folders hold trace.csv)")
+    parser.add_argument("--rate", type=float, default=3.0, help="[deg/s] a tick turns above this true yaw rate")
+    args = parser.parse_args()
+    traces = sorted(args.sweep.glob("*/*/*/r*/s*/trace.csv"))
+    if not traces:
+        fail(f"{args.sweep}: no run folders with trace.csv; give a tools/reproduce_paper.py --out folder")
+    if args.rate <= 0:
+        fail(f"--rate {args.rate:g}: give a positive yaw rate [deg/s]")
+    runs = defaultdict(list)
+    for trace in traces:
+        scene, _, method = trace.relative_to(args.sweep).parts[:3]
+        runs[scene, method].append(split(trace, args.rate))
+    print(f"yaw error after {START_S:g} s, split at |yaw rate| > {args.rate:g} deg/s "
+          f"(near: {BEFORE / 10:g} s before to {AFTER / 10:g} s after such a tick); means over the runs\n")
+    print("| scene | method | runs | near turns [deg] | elsewhere [deg] | time near turns | final yaw error [deg] |")
+    print("|---|---|---|---|---|---|---|")
+    for (scene, method), values in sorted(runs.items()):
+        near, far, share, final = np.mean(values, axis=0)
+        print(f"| {scene} | {method} | {len(values)} | {near:.2f} | {far:.2f} | {100 * share:.0f} % | {final:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
