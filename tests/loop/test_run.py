@@ -231,10 +231,12 @@ def _walled_scene(tmp_path, shape):
 
 
 def test_driving_into_a_building_ends_the_run_with_a_static_collision(tmp_path):
-    """A building drawn across the ego's lane (kept as drawn): the run ends where the true box meets it."""
+    """A building drawn across the ego's lane (kept as drawn): the run ends where the true box meets it.
+    The pose comes from the truth: a wall ahead and nothing else is a degenerate scene for
+    the odometry (with the 3-sweep guess loam slides off the road before reaching it)."""
     scene = _walled_scene(tmp_path, "55,-1.5 65,-1.5 65,1.5 55,1.5")
     (tmp_path / "keep.yaml").write_text("world: {overlaps: keep}\n")
-    m = _run(scene, tmp_path / "out", "--method", "stanley", "--config", str(tmp_path / "keep.yaml"))
+    m = _run(scene, tmp_path / "out", "--method", "stanley", "--odometry", "oracle", "--config", str(tmp_path / "keep.yaml"))
     assert m["end_reason"] == "collision_static" and m["collision"] is True
     assert m["collided_with"] == "building wall" and m["world_overlaps"] == 1
     assert 32.0 < m["distance_m"] < 38.0  # the front from x = 20 (SUMO's departPos) to the wall at 55
