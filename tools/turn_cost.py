@@ -35,7 +35,7 @@ BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near
 
 def split(trace: Path, rate: float) -> tuple[float, float, float, float]:
     """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|)."""
-    data = np.genfromtxt(trace, delimiter=",", names=True)
+    data = np.atleast_1d(np.genfromtxt(trace, delimiter=",", names=True))  # a one-tick run is one row
     t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
     near = np.zeros(len(t), dtype=bool)
     for k in np.flatnonzero(np.abs(yaw_rate) > rate):
