@@ -311,7 +311,7 @@ class _Recorder:
         columns = {"t": times, "s_m": true_frenet[:, 0] - true_frenet[0, 0], "y_m": true_frenet[:, 1],
                    "y_est_m": est_frenet[:, 1], "yaw_rate_deg_s": np.r_[0.0, _yaw_rates(gt, times)],
                    "xy_error_m": drift_over_time(gt, est), "yaw_error_deg": yaw_error}
-        for name in ("speed_ms", "target_ms", "vehicle_share", "y_c", "gap_m"):
+        for name in TRACE.keys() - columns.keys():  # the rest were measured tick by tick (trace)
             columns[name] = np.array([row.get(name, np.nan) for row in self._rows], dtype=float)
         return {name: columns[name] for name in TRACE}
 

@@ -22,8 +22,10 @@ from __future__ import annotations
 
 import argparse
 import shutil
+import subprocess
 import sys
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,8 +63,7 @@ def main(argv=None) -> None:
 
     tool = netconvert()
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(dir=args.out.parent, prefix=f".{args.out.name}."))
-    try:
+    with staged(args.out.parent, f".{args.out.name}.", "nothing was written") as stage:
         if args.paper:
             layouts, what = list(scenes.PAPER.values()), "the paper's five scenes (python tools/generate_scenes.py --paper)"
         else:
@@ -75,14 +76,23 @@ def main(argv=None) -> None:
         if args.out.exists():
             shutil.rmtree(args.out)
         stage.rename(args.out)  # all of it or nothing: an interrupted run leaves no half-written family
+    print(f"{len(layouts)} scenes in {args.out} (layouts: {args.out / 'family.txt'}); "
+          f"run them with: python tools/reproduce_paper.py --scenes {args.out}")
+
+
+@contextmanager
+def staged(parent: Path, prefix: str, interrupted_says: str):
+    """A staging folder in ``parent``, removed afterwards; Ctrl-C and a refused layout end
+    the tool with one line (``interrupted_says``: what an interruption leaves)."""
+    stage = Path(tempfile.mkdtemp(dir=parent, prefix=prefix))
+    try:
+        yield stage
     except KeyboardInterrupt:
-        interrupted("nothing was written")
+        interrupted(interrupted_says)
     except LadfnError as err:
         fail(str(err))
     finally:
         shutil.rmtree(stage, ignore_errors=True)
-    print(f"{len(layouts)} scenes in {args.out} (layouts: {args.out / 'family.txt'}); "
-          f"run them with: python tools/reproduce_paper.py --scenes {args.out}")
 
 
 def install(overwrite: bool) -> None:
@@ -97,21 +107,15 @@ def install(overwrite: bool) -> None:
     if present and not overwrite:
         fail(f"{present[0].relative_to(ROOT)}: exists; pass --overwrite to replace the shipped scenes")
     tool = netconvert()
-    stage = Path(tempfile.mkdtemp(dir=ROOT, prefix=".install."))
-    try:
+    with staged(ROOT, ".install.", "the scenes not yet moved are the previous ones") as stage:
         for name, layout in scenes.PAPER.items():
             scenes.write(layout, stage / "networks" / name, tool, sumocfg=stage / "scenarios" / f"{name}.sumocfg")
         for target in targets:  # the sumocfg's paths (../networks/<name>/...) hold after the move
-            staged = stage / target.relative_to(ROOT)
             if target.is_dir():
                 shutil.rmtree(target)
-            staged.replace(target)
-    except KeyboardInterrupt:
-        interrupted("the scenes not yet moved are the previous ones")
-    except LadfnError as err:
-        fail(str(err))
-    finally:
-        shutil.rmtree(stage, ignore_errors=True)
+            (stage / target.relative_to(ROOT)).replace(target)
+    # the nets again from their moved sources, as tools/build_networks.py builds every shipped network
+    subprocess.run([sys.executable, str(ROOT / "tools" / "build_networks.py"), *names], check=True, capture_output=True)
     print(f"{len(names)} scenes: networks/<name>/ and scenarios/<name>.sumocfg for {', '.join(names)}")
 
 
