@@ -28,7 +28,7 @@ from ladfn_sumo.scenes import rules as scene_rules
 BANDS = ((14.0, 16.0), (18.0, 20.0), (22.0, 24.0), (26.0, 28.0))  # [m] below, at, around and past the cliff
 TRAFFIC = {"none": {"dynamic": 0.0}, "beside": {"dynamic": 1.0, "vans_between": False},
            "between": {"dynamic": 1.0, "vans_between": True}}
-RUN = (100.0, 200.0)  # [m] the map's runs
+RUN = (100.0, 150.0)  # [m] the map's runs (the rules say 100-500 m: the map's compute budget)
 UNFILTERED = ("Vanilla Stanley", "LADFN")
 
 
