@@ -38,7 +38,8 @@ from ladfn_sumo.experiments import backends, regime, sweep  # noqa: E402
 from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
 
 CELL_COLUMNS = ("band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg", "low_avg",
-                "high_avg", "ratio_final", "low_final", "high_final", "departures", "collisions")
+                "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley", "departures_ladfn",
+                "collisions_stanley", "collisions_ladfn")
 
 
 def span(text: str) -> tuple[float, float]:
@@ -124,7 +125,8 @@ def main(argv=None) -> None:
         f"Regime map: family seed {args.seed}, {args.scenes} scenes a cell, runs of "
         f"{args.run[0]:g}-{args.run[1]:g} m, LIDAR 45 m, seed 0. Ratios Stanley / LADFN on identical input "
         "(> 1: LADFN drifts less), geometric mean over the cell's scenes with a 95 % bootstrap interval "
-        "(resampling scenes); bold: the interval lies above 1.\n\n" + regime.markdown(table))
+        "(resampling scenes) over the pairs in which both runs reached the goal (a run cut short drifted over a "
+        "shorter road), each method's departures and collisions beside; bold: the interval lies above 1.\n\n" + regime.markdown(table))
     regime.heatmap(args.out / "heatmap.png", table)
     print(f"{len(rows)} runs in {args.out / 'results.csv'}; this invocation took {wall / 60:.1f} min")
     print((args.out / "summary.md").read_text())

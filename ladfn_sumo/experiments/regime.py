@@ -9,7 +9,8 @@ and blocks in every cell, only the facades' distance and the vans differ, so cel
 paired as well as their runs. The map's runs are shorter than the rules' (100-200 m instead
 of 100-500 m): its compute budget. Per cell: Vanilla Stanley's final drift (% of the run,
 median), the paired Stanley / LADFN ratios of average and final drift with 95 % bootstrap
-intervals (resampling scenes), departures and collisions.
+intervals (resampling scenes) over the pairs in which both runs reached the goal, and each
+method's departures and collisions beside them.
 """
 
 from __future__ import annotations
@@ -116,21 +117,26 @@ def summarise(cell: Cell, rows: list[dict], estimator: str) -> list[dict]:
             logs = sweep.paired_log_ratios(pair_rows, metric)
             ratio, low, high = sweep.bootstrap_ratio([v for (_, p), v in logs.items() if p == pair])
             figures.update({f"ratio_{key}": ratio, f"low_{key}": low, f"high_{key}": high})
-        figures["departures"] = sum(r.get("end_reason") == sweep.DEPARTURE for r in pair_rows)
-        figures["collisions"] = sum(bool(r["collision"]) for r in pair_rows)
+        figures["pairs"] = sum(len(v) for (_, p), v in sweep.paired_log_ratios(pair_rows).items() if p == pair)
+        for who, label in (("stanley", base), ("ladfn", ladfn)):
+            own = [r for r in pair_rows if r["label"] == label]
+            figures[f"departures_{who}"] = sum(r.get("end_reason") == sweep.DEPARTURE for r in own)
+            figures[f"collisions_{who}"] = sum(bool(r["collision"]) for r in own)
         out.append(figures)
     return out
 
 
 def markdown(table: list[dict]) -> str:
-    lines = [("| facades [m] | traffic | estimator | pair | scenes | Stanley final drift % (median) | Stanley / LADFN "
-              "avg drift | final drift | departures | collisions |"), "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [("| facades [m] | traffic | estimator | pair | scenes | pairs both at the goal | Stanley final drift % "
+              "(median) | Stanley / LADFN avg drift | final drift | departures Stanley / LADFN | collisions Stanley / "
+              "LADFN |"), "|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in table:
         cells_ = [_interval(c["ratio_avg"], c["low_avg"], c["high_avg"]), _interval(c["ratio_final"], c["low_final"],
                                                                                     c["high_final"])]
-        lines.append(f"| {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} | {c['scenes']} | "
+        lines.append(f"| {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} | {c['scenes']} | {c['pairs']} | "
                      f"{c['stanley_final_pct']:.2f} | " + " | ".join(cells_)
-                     + f" | {c['departures']} | {c['collisions']} |")
+                     + f" | {c['departures_stanley']} / {c['departures_ladfn']} | {c['collisions_stanley']} / "
+                     f"{c['collisions_ladfn']} |")
     return "\n".join(lines) + "\n"
 
 
@@ -169,7 +175,10 @@ def heatmap(path: Path, table: list[dict]) -> None:
             text = f"{c['ratio_avg']:.2f}" if np.isfinite(c["ratio_avg"]) else "—"
             if np.isfinite(c["low_avg"]):
                 text += f"\n[{c['low_avg']:.2f}, {c['high_avg']:.2f}]"
-            text += f"\n{c['scenes']} scenes"
+            text += f"\n{c['pairs']} of {c['scenes']} pairs"
+            lost = (c["departures_stanley"] + c["collisions_stanley"], c["departures_ladfn"] + c["collisions_ladfn"])
+            if any(lost):
+                text += f"\nout S{lost[0]} L{lost[1]}"
             ax.text(j, i, text, ha="center", va="center", fontsize=7)
             if np.isfinite(c["low_avg"]) and c["low_avg"] > 1.0:
                 ax.add_patch(plt.Rectangle((j - 0.48, i - 0.48), 0.96, 0.96, fill=False, lw=2.5, edgecolor="k"))

@@ -34,6 +34,7 @@ COLUMNS = ("scene", "label", "method", "filter", "lidar_range_m", "seed", "odome
 FLOATS = ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s",
           "after_start_avg_drift_m", "after_start_final_drift_m", "ape_xy_rmse_m")
 DEPARTURE = "road departure"  # the end_reason of a run that left the road
+GOAL = "goal"  # the end_reason of a run that reached its goal
 RESAMPLES = 4000  # bootstrap resamples of the paired ratios (seeded: the same rows give the same interval)
 
 
@@ -182,7 +183,10 @@ def ratios(summary: dict) -> dict:
 def paired_log_ratios(rows: list[dict], metric: str = "avg_drift_m") -> dict[tuple, list[float]]:
     """{(scene, pair): [log(Stanley / LADFN) of each pair of runs on identical input]}:
     the same scene, LIDAR range, seed and odometry, one run each method (unfiltered with
-    unfiltered, + F with + F). Pairs with a value missing are left out."""
+    unfiltered, + F with + F). Only pairs in which both runs reached the goal: a run cut short
+    by a collision or a road departure has drifted over a shorter road, and its drift says
+    nothing against a whole run's (the tables count those runs beside the ratio, per method).
+    Pairs with a value missing are left out too."""
     runs = {(r["scene"], r["label"], float(r["lidar_range_m"]), int(r["seed"]), r["odometry"]): r for r in rows}
     out: dict[tuple, list[float]] = {}
     for (scene, label, rng, seed, odometry), ladfn in sorted(runs.items()):
@@ -190,7 +194,7 @@ def paired_log_ratios(rows: list[dict], metric: str = "avg_drift_m") -> dict[tup
             continue
         base = runs.get((scene, label.replace("LADFN", "Vanilla Stanley"), rng, seed, odometry))
         values = (float(base.get(metric, np.nan)), float(ladfn.get(metric, np.nan))) if base else (np.nan, np.nan)
-        if np.all(np.isfinite(values)):
+        if np.all(np.isfinite(values)) and base.get("end_reason") == GOAL and ladfn.get("end_reason") == GOAL:
             pair = "+F" if label.endswith("+ F") else "no filter"
             out.setdefault((scene, pair), []).append(float(np.log(max(values[0], 1e-9) / max(values[1], 1e-9))))
     return out
@@ -229,9 +233,10 @@ def by_estimator(rows: list[dict]) -> dict[str, list[dict]]:
 def estimators_markdown(rows: list[dict]) -> str:
     """The estimators side by side: over all scenes, each pair's paired ratios (units: scenes)."""
     lines = ["Paired ratios Stanley / LADFN over all scenes, each estimator (> 1: LADFN drifts less; 95 % bootstrap "
-             "interval, resampling scenes), and Vanilla Stanley's median final drift as % of the distance.", "",
+             "interval, resampling scenes) over the pairs in which both runs reached the goal, and Vanilla Stanley's "
+             "median final drift as % of the distance.", "",
              "| estimator | pair | pairs | avg drift | final drift | after-start final drift | Stanley final drift % "
-             "(median) | departures | collisions |", "|---|---|---|---|---|---|---|---|---|"]
+             "(median) | departures Stanley / LADFN | collisions Stanley / LADFN |", "|---|---|---|---|---|---|---|---|---|"]
     for estimator, subset in by_estimator(rows).items():
         by_metric = {m: paired_log_ratios(subset, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
         for pair, prefix in (("no filter", "Vanilla Stanley"), ("+F", "Vanilla Stanley + F")):
@@ -245,8 +250,10 @@ def estimators_markdown(rows: list[dict]) -> str:
             base = [100.0 * r["final_drift_m"] / r["distance_m"] for r in subset if r["label"] == prefix and r["distance_m"]]
             label = prefix.replace("Vanilla Stanley", "LADFN")
             pair_rows = [r for r in subset if r["label"] in (prefix, label)]
-            departures = sum(r.get("end_reason") == DEPARTURE for r in pair_rows)
-            collisions = sum(bool(r["collision"]) for r in pair_rows)
+            departures = " / ".join(str(sum(r["label"] == who and r.get("end_reason") == DEPARTURE for r in pair_rows))
+                                    for who in (prefix, label))
+            collisions = " / ".join(str(sum(r["label"] == who and bool(r["collision"]) for r in pair_rows))
+                                    for who in (prefix, label))
             count = sum(len(by_metric["avg_drift_m"][k]) for k in keys)
             median = f"{np.median(base):.2f}" if base else "—"
             lines.append(f"| {estimator} | {pair} | {count} | " + " | ".join(cells) +
@@ -256,8 +263,8 @@ def estimators_markdown(rows: list[dict]) -> str:
 
 def paired_markdown(rows: list[dict]) -> str:
     """The paired ratios per scene (units: pairs) and over all scenes (units: scenes)."""
-    lines = ["Paired ratios Stanley / LADFN on identical input (scene, range, seed), geometric mean over the pairs, "
-             "with a 95 % bootstrap interval (per scene: resampling pairs; all scenes: resampling scenes).", "",
+    lines = ["Paired ratios Stanley / LADFN on identical input (scene, range, seed), geometric mean over the pairs "
+             "in which both runs reached the goal, with a 95 % bootstrap interval (per scene: resampling pairs; all scenes: resampling scenes).", "",
              "| scene | pair | pairs | avg drift | final drift | after-start final drift |", "|---|---|---|---|---|---|"]
     by_metric = {m: paired_log_ratios(rows, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
     keys = sorted(by_metric["avg_drift_m"], key=lambda k: (k[1] == "+F", k[0]))  # unfiltered first

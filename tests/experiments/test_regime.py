@@ -56,10 +56,15 @@ def test_a_cells_summary_pairs_its_runs_by_scene(tmp_path):
                          "odometry": "loam", "avg_drift_m": avg, "final_drift_m": avg, "distance_m": 100.0,
                          "collision": False, "end_reason": "goal"})
     rows.append({**rows[0], "scene": "f18-20_none_g000"})  # another cell's: not counted
+    departed = {**rows[-2], "scene": f"{cell.name}_g003", "end_reason": "road departure", "avg_drift_m": 9.0}
+    rows += [{**rows[-3], "scene": f"{cell.name}_g003"}, departed]  # a fourth scene whose LADFN + F left the road
     table = {c["pair"]: c for c in regime.summarise(cell, rows, "loam")}
-    assert table["no filter"]["scenes"] == 3
+    assert table["no filter"]["scenes"] == 3 and table["+F"]["scenes"] == 4
     assert table["no filter"]["ratio_avg"] == pytest.approx(np.exp(np.mean(np.log([2.0, 1.0, 3.0]))))
+    # the departed run's pair is not in the ratio (it drifted over a shorter road) but counted beside it
     assert table["+F"]["ratio_avg"] == pytest.approx(np.exp(np.mean(np.log([1.0, 0.5, 1.5]))))
+    assert table["+F"]["pairs"] == 3 and table["+F"]["departures_ladfn"] == 1 and table["+F"]["departures_stanley"] == 0
+    assert "| 4 | 3 |" in regime.markdown([table["+F"]]) and "| 0 / 1 |" in regime.markdown([table["+F"]])
     assert table["no filter"]["stanley_final_pct"] == pytest.approx(0.4)
     assert table["no filter"]["low_avg"] <= table["no filter"]["ratio_avg"] <= table["no filter"]["high_avg"]
     assert "**" not in regime.markdown([table["+F"]])  # an interval reaching below 1 is not marked

@@ -170,7 +170,11 @@ def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path
 
 
 def test_paired_ratios_and_their_bootstrap_interval():
-    rows = _rows()  # one scene: Stanley + F 2, 4, 3 m against LADFN + F 1 m, seed by seed
+    rows = _rows()  # one scene: Stanley + F 2, 4, 3 m against LADFN + F 1 m, seed by seed; seed 0's Stanley collided
+    # the pair whose Stanley run was cut short by its collision is left out: it drifted over a shorter road
+    assert np.exp(sweep.paired_log_ratios(rows)[("sceneX", "+F")]) == pytest.approx([4.0, 3.0])
+    for row in rows:
+        row["end_reason"], row["collision"] = "goal", False
     logs = sweep.paired_log_ratios(rows)[("sceneX", "+F")]
     assert np.exp(logs) == pytest.approx([2.0, 4.0, 3.0])
     ratio, low, high = sweep.bootstrap_ratio([[v] for v in logs])
