@@ -41,8 +41,7 @@ def bench(scenario: Path, method: str, estimator: str, seed: int) -> tuple[dict,
     wall = time.perf_counter() - start
     ticks = dict(result.stage_ticks)
     ticks["other"] = np.maximum(ticks["tick"] - sum(ticks.get(s, 0.0) for s in STAGES), 0.0)
-    counts = dict(getattr(loop.estimate.odometry, "counts", {}))
-    return ticks, result.metrics["duration_s"], wall, result.metrics["ticks"], counts
+    return ticks, result.metrics["duration_s"], wall, result.metrics["ticks"], result.work
 
 
 def main() -> None:

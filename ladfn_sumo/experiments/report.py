@@ -43,7 +43,10 @@ def write_results(out: Path, result, config_text: str) -> Path:
         drift_plot(stage / "drift.png", result)
         cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(result.map_points))
         o3d.io.write_point_cloud(str(stage / "map.ply"), cloud)
-        (stage / "timing.json").write_text(json.dumps({k: round(v, 4) for k, v in result.timing.items()}, indent=2) + "\n")
+        timing = {k: round(v, 4) for k, v in result.timing.items()}
+        if result.work:  # the estimator's counted work beside the wall times it cost
+            timing["odometry_work"] = result.work
+        (stage / "timing.json").write_text(json.dumps(timing, indent=2) + "\n")
         (stage / "metrics.json").write_text(json.dumps(result.metrics, indent=2, sort_keys=True) + "\n")
         _commit(stage, out, FILES)
     finally:

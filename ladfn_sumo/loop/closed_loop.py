@@ -104,7 +104,7 @@ class ClosedLoop:
             if progress is not None:
                 progress(min(verdict.along - route.start, route.goal - route.start), route.goal - route.start)
             if verdict.end_reason is not None:
-                return record.result(verdict, t, judge.min_gap, judge.signals)
+                return record.result(verdict, t, judge.min_gap, judge.signals, self.estimate.work())
 
     def _route(self, box: VehicleBox) -> Route:
         frame, margin = self.sim.frame, self.config.run.goal_margin

@@ -59,6 +59,7 @@ class RunResult:
     stage_ticks: dict[str, np.ndarray] = field(default_factory=dict)  # [s] per stage and tick; "tick": the whole
     trace: dict[str, np.ndarray] = field(default_factory=dict)  # per tick, TRACE's columns (trace.csv)
     junctions: tuple = ()  # the areas (shapely polygons) of the junctions the route crosses
+    work: dict[str, int] = field(default_factory=dict)  # the estimator's counted work (loam: deskew rounds, pairings)
 
 
 class Recorder:
@@ -126,7 +127,8 @@ class Recorder:
         new = np.sort(keys[fresh])
         self._mapped = np.insert(self._mapped, np.searchsorted(self._mapped, new), new)
 
-    def result(self, verdict: Verdict, duration: float, min_gap: float, signals: dict | None = None) -> RunResult:
+    def result(self, verdict: Verdict, duration: float, min_gap: float, signals: dict | None = None,
+               work: dict | None = None) -> RunResult:
         cfg = self.config
         gt, est = np.asarray(self.gt), np.asarray(self.est)
         metrics = drift_metrics(gt, est).as_dict()
@@ -158,7 +160,7 @@ class Recorder:
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
                          self.traffic, points, dict(self.timing), self.layout, self.ego_id, self.stage_ticks(),
-                         self.trace_columns(gt, est), self.frame.junctions)
+                         self.trace_columns(gt, est), self.frame.junctions, dict(work or {}))
 
 
 def estimator_name(config: RunConfig) -> str:

@@ -91,6 +91,10 @@ class Estimator:
         lap(self.timing, "features", clock)
         return Estimate(box, pose, self.truth, world_sensor, scan, y_c)
 
+    def work(self) -> dict[str, int]:
+        """The estimator's counted work so far (loam: deskew rounds, pairings, retries; others: none)."""
+        return dict(getattr(self.odometry, "counts", {}))
+
     def _centroid(self, edges: np.ndarray, box, frame: RouteFrame) -> float:
         """y_c: the edges' mean lateral position in the RL frame over the scale (the road's
         half width where the estimate is, unless run.yc_scale), clipped to [-1, 1]."""

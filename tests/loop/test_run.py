@@ -71,6 +71,11 @@ def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, 
     share = np.array([float(r["vehicle_share"]) for r in rows])
     assert share.max() > 0.0 and share.max() < 0.5  # the car alongside is seen
     assert all(r["gap_m"] != "" for r in rows)  # the car is there throughout
+    # timing.json: the stages' wall times, and the estimator's counted work (loam deskews every sweep at least once)
+    timing = json.loads((out / "timing.json").read_text())
+    assert timing["odometry"] > 0.0 and timing["lidar"] > 0.0
+    work = timing["odometry_work"]
+    assert work["deskew rounds"] >= m["ticks"] - 1 and work["pairings"] >= work["deskew rounds"]
 
 
 def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual(short_scene, tmp_path):
@@ -79,6 +84,7 @@ def test_the_oracle_odometry_is_the_truth_and_the_rest_of_the_loop_runs_as_usual
     _, est = read_tum(tmp_path / "oracle" / "est.tum")
     np.testing.assert_allclose(est, gt, atol=1e-6)  # TUM's printed precision
     assert m["odometry"] == "oracle" and m["avg_drift_m"] < 1e-6 and m["end_reason"] == "goal"
+    assert "odometry_work" not in json.loads((tmp_path / "oracle" / "timing.json").read_text())  # it counts nothing
     # the car starts one 3.5 m lane to the right and the planner heads left, for the buildings:
     # box to box, never closer than a lane less the two half-widths (1.7 m), less a little for the start
     assert 1.4 < m["min_gap_m"] < 30.0
