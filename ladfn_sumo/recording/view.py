@@ -12,6 +12,7 @@ Needs ``rerun-sdk`` (``pip install 'ladfn_sumo[view]'``).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +42,8 @@ class RunView:
         import rerun as rr
 
         self.rr = rr
-        self.stream = rr.RecordingStream(f"ladfn_sumo/{name}", recording_id=name)
+        app = "ladfn_sumo-" + re.sub(r"[^A-Za-z0-9_-]", "-", name)  # Rerun's entry names: no "/" or "."
+        self.stream = rr.RecordingStream(app, recording_id=name)
         self.stream.save(str(path))
         self.stream.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         self.truth: list[np.ndarray] = []
