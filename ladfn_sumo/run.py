@@ -100,10 +100,10 @@ def run(args: argparse.Namespace) -> dict:
     out = args.out or Path("results") / name
     check_out(out, args.overwrite)  # before anything is simulated
     if args.record is not None:
-        from ladfn_sumo.recording import check_record, estimate_size, view
+        from ladfn_sumo.recording import check_record, estimate_size, expected_seconds, view
 
         check_record(args.record)
-        seconds = (scenario.run_length or 300.0) / max(scenario.cruise_speed, 1.0) + 5.0
+        seconds = expected_seconds(scenario.run_length, scenario.cruise_speed)
         print(f"recording into {args.record}: about {estimate_size(config.lidar, seconds):.0f} MB "
               f"({seconds:.0f} s of sweeps at {config.lidar.rate:g} Hz)"
               + ("" if view.available() else "; no run.rrd without rerun-sdk: pip install 'ladfn_sumo[view]'"))

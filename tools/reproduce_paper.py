@@ -6,6 +6,7 @@ Stanley + F, LADFN, LADFN + F} x LIDAR ranges {45, 50, 55} m x seeds.
     python tools/reproduce_paper.py --quick         # scene 3 (or --scenes), Stanley + F and LADFN + F, 45 m, 1 seed
     python tools/reproduce_paper.py --jobs 2 --seeds 3 --odometry loam kiss   # the estimators to compare
     python tools/reproduce_paper.py --scenes scenarios/family0 --out results/family0   # a generated family
+    python tools/reproduce_paper.py --quick --record recordings/quick   # and every run's sweeps, IMU, truth
     python tools/reproduce_paper.py --backend ray   # the same runs as Ray tasks (pip install ray)
     python tools/reproduce_paper.py --backend ray --address HEAD:6379   # on a cluster (or set RAY_ADDRESS)
 
@@ -57,6 +58,9 @@ def parse(argv=None) -> argparse.Namespace:
                              "started on this machine)")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "paper")
     parser.add_argument("--quick", action="store_true", help="a small subset, for a smoke check")
+    parser.add_argument("--record", type=Path, default=None, metavar="DIR",
+                        help="also record every run's sweeps, IMU and truth (docs/recordings.md) into DIR/<run folder>; "
+                             "about 0.9 GB a simulated minute, the estimate is printed first (local backend only)")
     args = parser.parse_args(argv)
     check_numbers(args, seeds=(">=", 1), ranges=(">", 0))
     if args.quick:
@@ -69,6 +73,14 @@ def parse(argv=None) -> argparse.Namespace:
         fail(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
+    if args.record is not None:
+        if args.backend != "local":
+            fail("--record: the recordings are written where the runs run; use it with --backend local")
+        base = args.record
+        while not base.exists():
+            base = base.parent
+        if not base.is_dir() or not os.access(base, os.W_OK | os.X_OK):
+            fail(f"--record {args.record}: {base} is not a folder that can be written; give one")
     return args
 
 
@@ -92,11 +104,26 @@ def scene_files(paths: list[Path]) -> list[Path]:
     return files
 
 
+def record_size(jobs: list) -> float:
+    """The recordings' size [MB] for ``jobs``: each scene's run length at its cruise speed."""
+    from ladfn_sumo.config import load_config
+    from ladfn_sumo.recording import estimate_size, expected_seconds
+    from ladfn_sumo.simulation.scenario import load_scenario
+
+    lidar, seconds = load_config(None, {}).lidar, {}
+    for job in jobs:
+        if job.scenario not in seconds:
+            scenario = load_scenario(job.scenario)
+            seconds[job.scenario] = expected_seconds(scenario.run_length, scenario.cruise_speed)
+    return sum(estimate_size(lidar, seconds[job.scenario]) for job in jobs)
+
+
 def main(argv=None) -> None:
     interruptible()
     args = parse(argv)
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
-    all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share)
+    all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share,
+                          str(args.record.resolve()) if args.record else "")
     try:
         sweep.check_jobs(all_jobs)  # once, before anything runs: not a failure a run
     except LadfnError as err:
@@ -105,6 +132,9 @@ def main(argv=None) -> None:
     where = f"{args.jobs} workers" if args.backend == "local" else \
         f"Ray, {args.jobs or 'as many as the cluster takes'} at a time"
     print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {where}")
+    if args.record is not None:
+        print(f"recording the runs to do into {args.record}: about {record_size(todo) / 1000:.1f} GB "
+              "(the runs already done are not recorded again)")
     start = time.perf_counter()
     failed = backends.run_with_progress(todo, args.out, "sweep", args.backend, args.jobs, args.address)
     wall = time.perf_counter() - start

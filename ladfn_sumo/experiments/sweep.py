@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import json
+import shutil
 import traceback
 import warnings
 from dataclasses import dataclass
@@ -47,6 +48,7 @@ class Job:
     seed: int
     odometry: str  # an estimator of odometry.base.ESTIMATORS: loam (the paper's), loam+gyro, loam+full, kiss
     threads: int = 0  # the worker's share of the cores for casting and pairing (0: all)
+    record: str = ""  # a folder: the run's recording (--record) goes to record/<folder>; "": none
 
     @property
     def folder(self) -> str:
@@ -55,8 +57,8 @@ class Job:
         return f"{self.scene}/{estimator}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
 
 
-def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0) -> list[Job]:
-    return [Job(str(s), s.stem, label, float(r), seed, odo, threads)
+def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0, record: str = "") -> list[Job]:
+    return [Job(str(s), s.stem, label, float(r), seed, odo, threads, record)
             for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
 
 
@@ -92,7 +94,10 @@ def run_job(job: Job, out: Path) -> dict:
     from ladfn_sumo.simulation.scenario import load_scenario
 
     config = job_config(job)
-    result = ClosedLoop(load_scenario(job.scenario), config).run()
+    record = Path(job.record) / job.folder if job.record else None
+    if record is not None and record.exists():  # a recording of a run whose results were never written: redone
+        shutil.rmtree(record)
+    result = ClosedLoop(load_scenario(job.scenario), config, record).run()
     write_results(out / job.folder, result, dump_config(config))
     return result.metrics
 

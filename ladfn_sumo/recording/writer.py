@@ -53,6 +53,11 @@ def estimate_size(lidar: LidarConfig, seconds: float, hit_share: float = 0.8) ->
     return sweeps * lidar.channels * lidar.columns * hit_share * BYTES_A_POINT / 1e6
 
 
+def expected_seconds(run_length: float | None, cruise_speed: float) -> float:
+    """How long a run of ``run_length`` metres (300 if not given) lasts at ``cruise_speed``, plus the start [s]."""
+    return (run_length or 300.0) / max(cruise_speed, 1.0) + 5.0
+
+
 def check_record(out: Path) -> None:
     """A recording goes into a new (or an empty) folder that can be written: an OutputError otherwise."""
     out = Path(out)

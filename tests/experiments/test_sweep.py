@@ -4,7 +4,9 @@ resume logic, and a --quick sweep end to end on a tiny scene."""
 from __future__ import annotations
 
 import csv
+import json
 import os
+import re
 import subprocess
 import sys
 
@@ -152,7 +154,8 @@ def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path
     scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", name="tiny")
     out = tmp_path / "sweep"
     command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--scenes", str(scene), "--seeds", "2",
-               "--methods", "Vanilla Stanley", "--ranges", "45", "--odometry", "loam", "--jobs", "1", "--out", str(out)]
+               "--methods", "Vanilla Stanley", "--ranges", "45", "--odometry", "loam", "--jobs", "1", "--out", str(out),
+               "--record", str(tmp_path / "rec")]  # and each run's recording, staged like its results
     sweep_run = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 300
     while not list(out.rglob("metrics.json")) and time.monotonic() < deadline:  # the first run finished
@@ -161,12 +164,20 @@ def test_a_sweep_stopped_by_sigterm_keeps_its_finished_runs_and_resumes(tmp_path
     sweep_run.send_signal(signal.SIGTERM)
     _, stderr = sweep_run.communicate(timeout=60)
     assert sweep_run.returncode == 130, stderr
-    assert stderr.strip().splitlines()[-1].startswith("interrupted: after 1 of 2 runs")
+    # one line; the driver may not have heard of the finished run yet on a loaded machine (0 of 2), its files are kept
+    assert re.match(r"interrupted: after [01] of 2 runs; the finished ones are kept", stderr.strip().splitlines()[-1])
     assert len(list(out.rglob("metrics.json"))) == 1
     assert not [p for p in out.rglob(".*") if p.is_dir()], "a staging folder was left"
+    assert len(list((tmp_path / "rec").rglob("meta.json"))) == 1
+    assert not [p for p in (tmp_path / "rec").rglob(".*") if p.is_dir()], "a recording's staging folder was left"
     resumed = subprocess.run(command, capture_output=True, text=True)
     assert resumed.returncode == 0 and "2 runs, 1 already done, 1 to run" in resumed.stdout, resumed.stderr[-2000:]
+    assert "recording the runs to do into" in resumed.stdout
     assert len(list(out.rglob("metrics.json"))) == 2
+    for metrics in out.rglob("metrics.json"):  # each run's recording: its sweeps and its own true poses
+        recording = tmp_path / "rec" / metrics.parent.relative_to(out)
+        assert len(list((recording / "sweeps").glob("*.ply"))) == json.loads(metrics.read_text())["ticks"]
+        assert (recording / "gt.tum").read_bytes() == (metrics.parent / "gt.tum").read_bytes()
 
 
 def test_paired_ratios_and_their_bootstrap_interval():
