@@ -10,8 +10,8 @@ unfiltered pair only where there is no traffic), 45 m, seed 0, with each estimat
     python tools/regime_map.py --quick          # two cells, one scene each, loam: a minute-scale check
     python tools/regime_map.py --backend ray --address HEAD:6379   # as Ray tasks (pip install ray)
 
-The default grid is 480 runs of 100-150 m: about an hour on 2 cores (--jobs 2), estimated
-from the paper sweep's cost a run (9 s + 0.064 s a metre a worker; not yet run end to end). The runs are
+The default grid is 480 runs of 100-150 m: 90 minutes on this 2-core machine (--jobs 2),
+measured (docs/regime.md has its reading; the copy is tools/reference/regime/). The runs are
 the sweep's (``experiments.sweep``: a folder a run, finished runs skipped, so an interrupted
 map resumes; Ctrl-C stops it cleanly), the scenes written once into OUT/scenes/ and kept.
 
