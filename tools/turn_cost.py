@@ -9,6 +9,7 @@ growing drift, and odometry never takes it back.
 
     python tools/turn_cost.py results/paper
     python tools/turn_cost.py results/family0 --rate 3
+    python tools/turn_cost.py results/regime/runs --group '_(none|beside|between)_'   # by traffic kind
 
 Prints a table: per scene, estimator and method (and per estimator and method over all
 scenes), the mean over its runs of |yaw error made near turns| and |made elsewhere| [deg],
@@ -18,6 +19,7 @@ the share of the time near turns, and the mean |final yaw error| [deg].
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -31,50 +33,68 @@ from ladfn_sumo.errors import fail  # noqa: E402
 from ladfn_sumo.metrics import START_S  # noqa: E402
 
 BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near it
+LATERAL, ACROSS = 0.3, 10  # [m/s] moving across the road above this true dY/dt; ticks around it that count
 
 
-def split(trace: Path, rate: float) -> tuple[float, float, float, float]:
-    """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|)."""
+def split(trace: Path, rate: float) -> tuple[float, ...]:
+    """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|,
+    xy error made while the car moves across the road, made elsewhere, share of ticks moving across)."""
     data = np.atleast_1d(np.genfromtxt(trace, delimiter=",", names=True))  # a one-tick run is one row
     t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
-    near = np.zeros(len(t), dtype=bool)
+    near, across = np.zeros(len(t), dtype=bool), np.zeros(len(t), dtype=bool)
     for k in np.flatnonzero(np.abs(yaw_rate) > rate):
         near[max(0, k - BEFORE):k + AFTER + 1] = True
+    sideways = np.abs(np.gradient(data["y_m"], t)) > LATERAL if len(t) > 1 else np.zeros(1, dtype=bool)
+    for k in np.flatnonzero(sideways):  # a lane change (true Y in the route frame), not a bend
+        across[max(0, k - ACROSS):k + ACROSS + 1] = True
     change, later = np.diff(error), t[1:] >= START_S
+    grown = np.diff(data["xy_error_m"])  # signed: what the xy error grew by, tick to tick
     if not later.any():
-        return 0.0, 0.0, 0.0, abs(float(error[-1]))
+        return 0.0, 0.0, 0.0, abs(float(error[-1])), 0.0, 0.0, 0.0
     return (abs(float(change[near[1:] & later].sum())), abs(float(change[~near[1:] & later].sum())),
-            float(near[1:][later].mean()), abs(float(error[-1])))
+            float(near[1:][later].mean()), abs(float(error[-1])), float(grown[across[1:] & later].sum()),
+            float(grown[~across[1:] & later].sum()), float(across[1:][later].mean()))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep", type=Path, help="a sweep's --out folder (its run folders hold trace.csv)")
     parser.add_argument("--rate", type=float, default=3.0, help="[deg/s] a tick turns above this true yaw rate")
+    parser.add_argument("--group", default=None, metavar="REGEX",
+                        help="group the scenes by the regex's first group, e.g. '_(none|beside|between)_' for a "
+                             "regime map's traffic kinds (results/regime/runs)")
     args = parser.parse_args()
     traces = sorted(args.sweep.glob("*/*/*/r*/s*/trace.csv"))
     if not traces:
         fail(f"{args.sweep}: no run folders with trace.csv; give a tools/reproduce_paper.py --out folder")
     if args.rate <= 0:
         fail(f"--rate {args.rate:g}: give a positive yaw rate [deg/s]")
+    try:
+        group = re.compile(args.group) if args.group else None
+    except re.error as err:
+        fail(f"--group {args.group!r}: not a regular expression ({err})")
     runs = defaultdict(list)
     for trace in traces:
         scene, estimator, method = trace.relative_to(args.sweep).parts[:3]
+        found = group.search(scene) if group else None
+        scene = (found.group(1) if found.groups() else found.group(0)) if found else scene
         runs[scene, estimator.replace("_", "+"), method].append(split(trace, args.rate))
     print(f"yaw error after {START_S:g} s, split at |yaw rate| > {args.rate:g} deg/s "
-          f"(near: {BEFORE / 10:g} s before to {AFTER / 10:g} s after such a tick); means over the runs\n")
+          f"(near: {BEFORE / 10:g} s before to {AFTER / 10:g} s after such a tick); xy error [m] grown while "
+          f"moving across the road (true |dY/dt| > {LATERAL:g} m/s, +-{ACROSS / 10:g} s: lane changes) and elsewhere; "
+          "means over the runs\n")
     print("| scene | estimator | method | runs | near turns [deg] | elsewhere [deg] | time near turns "
-          "| final yaw error [deg] |")
-    print("|---|---|---|---|---|---|---|---|")
+          "| final yaw error [deg] | xy error grown across [m] | elsewhere [m] | time across |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     scenes = {scene for scene, _, _ in runs}
     for estimator, method in sorted({key[1:] for key in runs}) if len(scenes) > 1 else ():  # and over all scenes
-        runs[f"all {len(scenes)} scenes", estimator, method] = [v for key, values in runs.items()
+        runs[f"all {len(scenes)} {'groups' if group else 'scenes'}", estimator, method] = [v for key, values in runs.items()
                                                                 if key[1:] == (estimator, method) for v in values]
     for (scene, estimator, method), values in sorted(runs.items(), key=lambda item: (item[0][0].startswith("all "),
                                                                                       item[0])):
-        near, far, share, final = np.mean(values, axis=0)
-        print(f"| {scene} | {estimator} | {method} | {len(values)} | {near:.2f} | {far:.2f} | {100 * share:.0f} % "
-              f"| {final:.2f} |")
+        near, far, share, final, across, rest, moving = np.mean(values, axis=0)
+        print(f"| {scene} | {estimator} | {method} | {len(values)} | {near:.3f} | {far:.3f} | {100 * share:.0f} % "
+              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % |")
 
 
 if __name__ == "__main__":
