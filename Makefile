@@ -31,7 +31,7 @@ run: setup
 	$(PY) -m ladfn_sumo.run scenarios/scene3.sumocfg --out results/scene3
 
 test: setup
-	$(PY) -m pytest -q -n 2 --dist worksteal
+	$(PY) -m pytest -q
 
 clean:
 	rm -rf $(VENV) results

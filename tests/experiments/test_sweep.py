@@ -113,7 +113,8 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
     tool = str(ROOT / "tools" / "reproduce_paper.py")
 
     def sweep_into(out, *extra):
-        command = [sys.executable, tool, "--quick", "--scenes", str(scene), "--out", str(out), *extra]
+        command = [sys.executable, tool, "--quick", "--scenes", str(scene), "--odometry", "loam", "--out", str(out),
+                   *extra]  # two runs: one a node
         return subprocess.run(command, capture_output=True, text=True, cwd=driver)
 
     local = sweep_into(tmp_path / "local", "--jobs", "2")
@@ -126,8 +127,8 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
         out = tmp_path / "ray"
         first = sweep_into(out, "--backend", "ray", "--address", cluster.address)
         assert first.returncode == 0, first.stderr[-3000:]
-        assert "4 runs, 0 already done, 4 to run on Ray" in first.stdout
-        assert "4 runs on 2 Ray nodes" in first.stdout, first.stdout
+        assert "2 runs, 0 already done, 2 to run on Ray" in first.stdout
+        assert "2 runs on 2 Ray nodes" in first.stdout, first.stdout
         assert not list(driver.iterdir()), "the driver's working folder stays untouched"
         files = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
         assert files == sorted(p.relative_to(tmp_path / "local") for p in (tmp_path / "local").rglob("*") if p.is_file())
@@ -136,9 +137,10 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
                 assert (out / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name
         stamps = {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
         env = {**os.environ, "RAY_ADDRESS": cluster.address}
-        second = subprocess.run([sys.executable, tool, "--quick", "--scenes", str(scene), "--out", str(out),
-                                 "--backend", "ray"], capture_output=True, text=True, cwd=driver, env=env)
-        assert second.returncode == 0 and "4 runs, 4 already done, 0 to run" in second.stdout, second.stderr[-2000:]
+        second = subprocess.run([sys.executable, tool, "--quick", "--scenes", str(scene), "--odometry", "loam",
+                                 "--out", str(out), "--backend", "ray"], capture_output=True, text=True, cwd=driver,
+                                env=env)
+        assert second.returncode == 0 and "2 runs, 2 already done, 0 to run" in second.stdout, second.stderr[-2000:]
         assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
     finally:
         cluster.shutdown()
