@@ -126,7 +126,8 @@ def main(argv=None) -> None:
         f"{args.run[0]:g}-{args.run[1]:g} m, LIDAR 45 m, seed 0. Ratios Stanley / LADFN on identical input "
         "(> 1: LADFN drifts less), geometric mean over the cell's scenes with a 95 % bootstrap interval "
         "(resampling scenes) over the pairs in which both runs reached the goal (a run cut short drifted over a "
-        "shorter road), each method's departures and collisions beside; bold: the interval lies above 1.\n\n" + regime.markdown(table))
+        "shorter road), each method's departures and collisions beside; bold: the interval lies above 1.\n\n"
+        + regime.markdown(table))
     regime.heatmap(args.out / "heatmap.png", table)
     print(f"{len(rows)} runs in {args.out / 'results.csv'}; this invocation took {wall / 60:.1f} min")
     print((args.out / "summary.md").read_text())

@@ -133,7 +133,11 @@ def main(argv=None) -> None:
         f"Ray, {args.jobs or 'as many as the cluster takes'} at a time"
     print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {where}")
     if args.record is not None:
-        print(f"recording the runs to do into {args.record}: about {record_size(todo) / 1000:.1f} GB "
+        try:
+            size = record_size(todo)
+        except LadfnError as err:  # a scene that cannot be read: before anything runs
+            fail(str(err))
+        print(f"recording the runs to do into {args.record}: about {size / 1000:.1f} GB "
               "(the runs already done are not recorded again)")
     start = time.perf_counter()
     failed = backends.run_with_progress(todo, args.out, "sweep", args.backend, args.jobs, args.address)

@@ -269,7 +269,8 @@ def estimators_markdown(rows: list[dict]) -> str:
 def paired_markdown(rows: list[dict]) -> str:
     """The paired ratios per scene (units: pairs) and over all scenes (units: scenes)."""
     lines = ["Paired ratios Stanley / LADFN on identical input (scene, range, seed), geometric mean over the pairs "
-             "in which both runs reached the goal, with a 95 % bootstrap interval (per scene: resampling pairs; all scenes: resampling scenes).", "",
+             "in which both runs reached the goal, with a 95 % bootstrap interval (per scene: resampling pairs; "
+             "all scenes: resampling scenes).", "",
              "| scene | pair | pairs | avg drift | final drift | after-start final drift |", "|---|---|---|---|---|---|"]
     by_metric = {m: paired_log_ratios(rows, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
     keys = sorted(by_metric["avg_drift_m"], key=lambda k: (k[1] == "+F", k[0]))  # unfiltered first
