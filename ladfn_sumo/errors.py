@@ -47,7 +47,15 @@ def interruptible() -> None:
     same ``finally`` blocks: staging folders removed, SUMO closed. Ctrl-C raises even where
     the shell started us with SIGINT ignored (a background job)."""
     signal.signal(signal.SIGTERM, _interrupt)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGINT, _interrupt)
+
+
+def check_interrupt() -> None:
+    """Raise the KeyboardInterrupt of a signal that came and was swallowed on its way: some
+    libraries catch BaseException around their optional imports (trimesh, 144 times), so a
+    Ctrl-C that lands there would else be lost and the run go on. The loop calls this a tick."""
+    if _signalled:
+        raise KeyboardInterrupt
 
 
 def caused_by_interrupt(error: BaseException) -> bool:
@@ -65,7 +73,12 @@ def interrupted(what: str) -> NoReturn:
     sys.exit(EXIT_INTERRUPTED)
 
 
+_signalled = False  # a SIGINT or SIGTERM has come (interruptible's handlers)
+
+
 def _interrupt(signum, frame) -> None:
+    global _signalled
+    _signalled = True
     raise KeyboardInterrupt
 
 

@@ -25,7 +25,7 @@ import numpy as np
 from ladfn_sumo.config import RunConfig
 from ladfn_sumo.control.vehicle import BicycleState, step_motion
 from ladfn_sumo.cosim import CoSimulation
-from ladfn_sumo.errors import ScenarioError
+from ladfn_sumo.errors import ScenarioError, check_interrupt
 from ladfn_sumo.loop.judge import Judge
 from ladfn_sumo.loop.recorder import Recorder, RunResult
 from ladfn_sumo.loop.route import LanePlan, Route
@@ -89,6 +89,7 @@ class ClosedLoop:
         record = Recorder(self.config, self.scenario.name, self.scenario.ego_id, sim.frame, sim.layout, sim.timing)
         car, seen, tick, t = BicycleState(box.x, box.y, box.yaw, 0.0), Estimate.at_rest(box), None, 0.0
         while True:
+            check_interrupt()  # a Ctrl-C a library swallowed (errors.check_interrupt) stops the run here
             command = decide(t, seen, car, tick.traffic if tick else (), tick.signals if tick else {})
             car, before = self.act(command, seen, car), car
             tick = sim.tick((car.x, car.y, car.yaw), step_motion(before, car, dt))

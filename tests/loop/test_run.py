@@ -269,3 +269,23 @@ def test_an_interrupt_inside_compiled_code_counts_as_an_interrupt():
     except SystemError as err:
         assert caused_by_interrupt(err)
     assert not caused_by_interrupt(ValueError("a crash"))
+
+
+def test_a_ctrl_c_a_library_swallowed_still_stops_the_run():
+    # trimesh wraps its optional imports in `except BaseException`: a Ctrl-C landing there is caught and
+    # lost; the handler remembers it, and the loop's check a tick raises it again
+    script = ("import os, signal\n"
+              "from ladfn_sumo.errors import check_interrupt, interruptible\n"
+              "interruptible()\n"
+              "check_interrupt()  # nothing came yet: nothing raised\n"
+              "try:\n"
+              "    os.kill(os.getpid(), signal.SIGINT)\n"
+              "except BaseException:\n"
+              "    pass\n"
+              "try:\n"
+              "    check_interrupt()\n"
+              "except KeyboardInterrupt:\n"
+              "    raise SystemExit(130)\n"
+              "raise SystemExit(0)\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=ROOT)
+    assert done.returncode == 130, done.stderr
