@@ -46,6 +46,8 @@ def interruptible() -> None:
     """Make SIGTERM behave as Ctrl-C (a KeyboardInterrupt), so that both unwind through the
     same ``finally`` blocks: staging folders removed, SUMO closed. Ctrl-C raises even where
     the shell started us with SIGINT ignored (a background job)."""
+    global _signalled
+    _signalled = False  # a fresh start: an earlier command in this process may have been interrupted
     signal.signal(signal.SIGTERM, _interrupt)
     signal.signal(signal.SIGINT, _interrupt)
 
