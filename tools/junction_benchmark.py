@@ -52,7 +52,6 @@ def parse(argv=None) -> argparse.Namespace:
 
 
 def main(argv=None) -> None:
-
     interruptible()
     args = parse(argv)
     args.out.mkdir(parents=True, exist_ok=True)

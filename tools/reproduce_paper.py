@@ -76,11 +76,12 @@ def parse(argv=None) -> argparse.Namespace:
     if args.record is not None:
         if args.backend != "local":
             fail("--record: the recordings are written where the runs run; use it with --backend local")
-        base = args.record
-        while not base.exists():
-            base = base.parent
-        if not base.is_dir() or not os.access(base, os.W_OK | os.X_OK):
-            fail(f"--record {args.record}: {base} is not a folder that can be written; give one")
+        from ladfn_sumo.recording import check_record_root
+
+        try:
+            check_record_root(args.record)  # the runs' recordings go under it; earlier ones may be there
+        except LadfnError as err:
+            fail(str(err))
     return args
 
 

@@ -63,7 +63,13 @@ def check_record(out: Path) -> None:
     out = Path(out)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise OutputError(f"--record {out}: exists and is not an empty folder; give a new one")
-    base = out.parent
+    check_record_root(out.parent, out)
+
+
+def check_record_root(root: Path, named: Path | None = None) -> None:
+    """Recordings can be made under ``root`` (it, or its nearest existing parent, is a folder
+    that can be written): an OutputError naming ``--record named`` otherwise."""
+    out, base = Path(named or root), Path(root)
     while not base.exists():
         base = base.parent
     if not base.is_dir():
