@@ -8,6 +8,7 @@ unfiltered pair only where there is no traffic), 45 m, seed 0, with each estimat
     python tools/regime_map.py                  # 4 bands x 3 traffic x loam, loam+full, 6 scenes a cell
     python tools/regime_map.py --scenes 12 --bands 18-20 22-24 --traffic none between
     python tools/regime_map.py --quick          # two cells, one scene each, loam: a minute-scale check
+    python tools/regime_map.py --worlds lone --traffic none --bands 18-20 22-24 26-28   # the curve's world
     python tools/regime_map.py --backend ray --address HEAD:6379   # as Ray tasks (pip install ray)
 
 The default grid is 480 runs of 100-150 m: 90 minutes on this 2-core machine (--jobs 2),
@@ -37,7 +38,7 @@ from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, inte
 from ladfn_sumo.experiments import backends, regime, sweep  # noqa: E402
 from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
 
-CELL_COLUMNS = ("band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg", "low_avg",
+CELL_COLUMNS = ("world", "band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg", "low_avg",
                 "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley", "departures_ladfn",
                 "collisions_stanley", "collisions_ladfn")
 
@@ -63,6 +64,9 @@ def parse(argv=None) -> argparse.Namespace:
                         help=f"the runs' length LOW-HIGH [m] (default {regime.RUN[0]:g}-{regime.RUN[1]:g}, "
                              "--quick 60-60)")
     parser.add_argument("--traffic", nargs="+", choices=list(regime.TRAFFIC), default=list(regime.TRAFFIC))
+    parser.add_argument("--worlds", nargs="+", choices=list(regime.WORLDS), default=["rules"],
+                        help="rules: the family's alternating rich and poor blocks (default); lone: one facade row "
+                             "along the whole run and nothing else, the closeness curve's world")
     parser.add_argument("--estimators", nargs="+", choices=list(ESTIMATORS), default=["loam", "loam+full"],
                         help="LIDAR-only (loam) and with the car's IMU (loam+full) by default")
     parser.add_argument("--jobs", type=int, default=None,
@@ -94,7 +98,7 @@ def main(argv=None) -> None:
     interruptible()
     args = parse(argv)
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
-    cells = regime.cells(args.bands, args.traffic, args.run)
+    cells = regime.cells(args.bands, args.traffic, args.run, args.worlds)
     all_jobs = []
     try:
         regime.claim(args.out, args.seed, args.run)

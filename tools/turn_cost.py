@@ -13,7 +13,11 @@ growing drift, and odometry never takes it back.
 
 Prints a table: per scene, estimator and method (and per estimator and method over all
 scenes), the mean over its runs of |yaw error made near turns| and |made elsewhere| [deg],
-the share of the time near turns, and the mean |final yaw error| [deg].
+the share of the time near turns, and the mean |final yaw error| [deg]; the xy error [m]
+grown while the car moves across the road and elsewhere, the share of the time moving
+across, the same growth per second of each (pooled over the runs: where the car is,
+closeness shows here, not in the totals, which depend on how long it spent there), and how far it moved sideways in all against how far it ended from where it began
+(travel close to net: one move to a side and a hold; travel well above net: weaving).
 """
 
 from __future__ import annotations
@@ -38,7 +42,9 @@ LATERAL, ACROSS = 0.3, 10  # [m/s] moving across the road above this true dY/dt;
 
 def split(trace: Path, rate: float) -> tuple[float, ...]:
     """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|,
-    xy error made while the car moves across the road, made elsewhere, share of ticks moving across)."""
+    xy error made while the car moves across the road, made elsewhere, share of ticks moving across,
+    seconds moving across, seconds elsewhere, sideways travel [m], |net sideways move| [m]), all but the
+    travel after ``START_S``."""
     data = np.atleast_1d(np.genfromtxt(trace, delimiter=",", names=True))  # a one-tick run is one row
     t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
     near, across = np.zeros(len(t), dtype=bool), np.zeros(len(t), dtype=bool)
@@ -49,11 +55,15 @@ def split(trace: Path, rate: float) -> tuple[float, ...]:
         across[max(0, k - ACROSS):k + ACROSS + 1] = True
     change, later = np.diff(error), t[1:] >= START_S
     grown = np.diff(data["xy_error_m"])  # signed: what the xy error grew by, tick to tick
+    y = data["y_m"]
+    travel, net = float(np.abs(np.diff(y)).sum()), abs(float(y[-1] - y[0]))  # the whole run: the start ramp's moves too
     if not later.any():
-        return 0.0, 0.0, 0.0, abs(float(error[-1])), 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, abs(float(error[-1])), 0.0, 0.0, 0.0, 0.0, 0.0, travel, net
+    dt = np.diff(t)
     return (abs(float(change[near[1:] & later].sum())), abs(float(change[~near[1:] & later].sum())),
             float(near[1:][later].mean()), abs(float(error[-1])), float(grown[across[1:] & later].sum()),
-            float(grown[~across[1:] & later].sum()), float(across[1:][later].mean()))
+            float(grown[~across[1:] & later].sum()), float(across[1:][later].mean()),
+            float(dt[across[1:] & later].sum()), float(dt[~across[1:] & later].sum()), travel, net)
 
 
 def main() -> None:
@@ -84,17 +94,21 @@ def main() -> None:
           f"moving across the road (true |dY/dt| > {LATERAL:g} m/s, +-{ACROSS / 10:g} s: lane changes) and elsewhere; "
           "means over the runs\n")
     print("| scene | estimator | method | runs | near turns [deg] | elsewhere [deg] | time near turns "
-          "| final yaw error [deg] | xy error grown across [m] | elsewhere [m] | time across |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| final yaw error [deg] | xy error grown across [m] | elsewhere [m] | time across "
+          "| grown per s across / elsewhere [mm/s] | sideways travel / net [m] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     scenes = {scene for scene, _, _ in runs}
     for estimator, method in sorted({key[1:] for key in runs}) if len(scenes) > 1 else ():  # and over all scenes
         runs[f"all {len(scenes)} {'groups' if group else 'scenes'}", estimator, method] = [v for key, values in runs.items()
                                                                 if key[1:] == (estimator, method) for v in values]
     for (scene, estimator, method), values in sorted(runs.items(), key=lambda item: (item[0][0].startswith("all "),
                                                                                       item[0])):
-        near, far, share, final, across, rest, moving = np.mean(values, axis=0)
+        near, far, share, final, across, rest, moving, _, _, travel, net = np.mean(values, axis=0)
+        pooled = np.sum(values, axis=0)
+        rates = " / ".join(f"{1000 * grown / seconds:.2f}" if seconds else "-"
+                           for grown, seconds in ((pooled[4], pooled[7]), (pooled[5], pooled[8])))
         print(f"| {scene} | {estimator} | {method} | {len(values)} | {near:.3f} | {far:.3f} | {100 * share:.0f} % "
-              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % |")
+              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % | {rates} | {travel:.1f} / {net:.1f} |")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,10 @@
 band, the traffic (none; vans beside the ego, away from the features; a van between the ego
 and the features) and the estimator — each a family of scenes drawn from the written rules
 (``scenes.rules``) with that one parameter moved, every method driven on each (the filtered
-pair where there is traffic), 45 m, seed 0.
+pair where there is traffic), 45 m, seed 0. The world is the rules' family (``rules``:
+rich blocks and poor stretches with trees, alternating) or, as a test of the open-loop
+closeness curve in the closed loop, a ``lone`` one (``Rules.lone``: one facade row along the
+whole run, nothing else).
 
 Scene ``k`` of every cell comes from ``default_rng([seed, k])``: the same road, lanes, bend
 and blocks in every cell, only the facades' distance and the vans differ, so cells are
@@ -31,6 +34,7 @@ TRAFFIC = {"none": {"dynamic": 0.0}, "beside": {"dynamic": 1.0, "vans_between": 
            "between": {"dynamic": 1.0, "vans_between": True}}
 RUN = (100.0, 150.0)  # [m] the map's runs (the rules say 100-500 m: the map's compute budget)
 UNFILTERED = ("Vanilla Stanley", "LADFN")
+WORLDS = {"rules": {}, "lone": {"lone": True}}
 
 
 @dataclass(frozen=True)
@@ -38,22 +42,25 @@ class Cell:
     band: tuple[float, float]
     traffic: str
     run: tuple[float, float] = RUN
+    world: str = "rules"
 
     @property
     def name(self) -> str:
-        return f"f{self.band[0]:g}-{self.band[1]:g}_{self.traffic}"
+        prefix = "" if self.world == "rules" else f"{self.world}_"  # the rules' cells keep their first names
+        return f"{prefix}f{self.band[0]:g}-{self.band[1]:g}_{self.traffic}"
 
     @property
     def rules(self) -> scene_rules.Rules:
-        return replace(scene_rules.RULES, rich_facade=self.band, run_length=self.run, **TRAFFIC[self.traffic])
+        return replace(scene_rules.RULES, rich_facade=self.band, run_length=self.run, **TRAFFIC[self.traffic],
+                       **WORLDS[self.world])
 
     @property
     def methods(self) -> tuple[str, ...]:
         return UNFILTERED if self.traffic == "none" else tuple(sweep.METHODS)
 
 
-def cells(bands=BANDS, traffic=tuple(TRAFFIC), run=RUN) -> list[Cell]:
-    return [Cell(tuple(band), kind, tuple(run)) for band in bands for kind in traffic]
+def cells(bands=BANDS, traffic=tuple(TRAFFIC), run=RUN, worlds=("rules",)) -> list[Cell]:
+    return [Cell(tuple(band), kind, tuple(run), world) for world in worlds for band in bands for kind in traffic]
 
 
 def claim(out: Path, seed: int, run: tuple[float, float]) -> None:
@@ -108,7 +115,8 @@ def summarise(cell: Cell, rows: list[dict], estimator: str) -> list[dict]:
         if base not in cell.methods:
             continue
         pair_rows = [r for r in rows if r["label"] in (base, ladfn)]
-        figures = {"band": f"{cell.band[0]:g}-{cell.band[1]:g}", "traffic": cell.traffic, "estimator": estimator,
+        figures = {"world": cell.world, "band": f"{cell.band[0]:g}-{cell.band[1]:g}", "traffic": cell.traffic,
+                   "estimator": estimator,
                    "pair": pair, "scenes": len({r["scene"] for r in pair_rows})}
         stanley = [100.0 * r["final_drift_m"] / r["distance_m"] for r in pair_rows
                    if r["label"] == base and r["distance_m"]]
@@ -127,13 +135,13 @@ def summarise(cell: Cell, rows: list[dict], estimator: str) -> list[dict]:
 
 
 def markdown(table: list[dict]) -> str:
-    lines = [("| facades [m] | traffic | estimator | pair | scenes | pairs both at the goal | Stanley final drift % "
-              "(median) | Stanley / LADFN avg drift | final drift | departures Stanley / LADFN | collisions Stanley / "
-              "LADFN |"), "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [("| world | facades [m] | traffic | estimator | pair | scenes | pairs both at the goal | Stanley final "
+              "drift % (median) | Stanley / LADFN avg drift | final drift | departures Stanley / LADFN | collisions "
+              "Stanley / LADFN |"), "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in table:
         cells_ = [_interval(c["ratio_avg"], c["low_avg"], c["high_avg"]), _interval(c["ratio_final"], c["low_final"],
                                                                                     c["high_final"])]
-        lines.append(f"| {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} | {c['scenes']} | {c['pairs']} | "
+        lines.append(f"| {c['world']} | {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} | {c['scenes']} | {c['pairs']} | "
                      f"{c['stanley_final_pct']:.2f} | " + " | ".join(cells_)
                      + f" | {c['departures_stanley']} / {c['departures_ladfn']} | {c['collisions_stanley']} / "
                      f"{c['collisions_ladfn']} |")
@@ -159,19 +167,20 @@ def heatmap(path: Path, table: list[dict]) -> None:
 
     pairs = [p for p in ("no filter", "+F") if any(c["pair"] == p for c in table)]
     bands = sorted({c["band"] for c in table}, key=lambda b: float(b.split("-")[0]))
-    columns = sorted({(c["traffic"], c["estimator"]) for c in table}, key=lambda k: (list(TRAFFIC).index(k[0]), k[1]))
+    columns = sorted({(c["world"], c["traffic"], c["estimator"]) for c in table},
+                     key=lambda k: (list(WORLDS).index(k[0]), list(TRAFFIC).index(k[1]), k[2]))
     fig, axes = plt.subplots(1, len(pairs), figsize=(2.2 * len(columns) * len(pairs) + 1, 1.0 * len(bands) + 1.8),
                              squeeze=False, layout="constrained")
     for ax, pair in zip(axes[0], pairs):
         grid = np.full((len(bands), len(columns)), np.nan)
         for c in table:
             if c["pair"] == pair:
-                grid[bands.index(c["band"]), columns.index((c["traffic"], c["estimator"]))] = c["ratio_avg"]
+                grid[bands.index(c["band"]), columns.index(_column(c))] = c["ratio_avg"]
         image = ax.imshow(grid, cmap="RdBu", norm=LogNorm(0.25, 4.0), aspect="auto")
         for c in table:
             if c["pair"] != pair:
                 continue
-            i, j = bands.index(c["band"]), columns.index((c["traffic"], c["estimator"]))
+            i, j = bands.index(c["band"]), columns.index(_column(c))
             text = f"{c['ratio_avg']:.2f}" if np.isfinite(c["ratio_avg"]) else "—"
             if np.isfinite(c["low_avg"]):
                 text += f"\n[{c['low_avg']:.2f}, {c['high_avg']:.2f}]"
@@ -182,9 +191,14 @@ def heatmap(path: Path, table: list[dict]) -> None:
             ax.text(j, i, text, ha="center", va="center", fontsize=7)
             if np.isfinite(c["low_avg"]) and c["low_avg"] > 1.0:
                 ax.add_patch(plt.Rectangle((j - 0.48, i - 0.48), 0.96, 0.96, fill=False, lw=2.5, edgecolor="k"))
-        ax.set_xticks(range(len(columns)), [f"{t}\n{e}" for t, e in columns], fontsize=7)
+        ax.set_xticks(range(len(columns)), [("" if w == "rules" else f"{w}\n") + f"{t}\n{e}" for w, t, e in columns],
+                      fontsize=7)
         ax.set_yticks(range(len(bands)), [f"{b} m" for b in bands], fontsize=8)
         ax.set_title(f"Stanley / LADFN average drift, {pair}", fontsize=9)
     fig.colorbar(image, ax=axes[0].tolist(), label="ratio (> 1: LADFN drifts less)")
     fig.savefig(path, dpi=130)
     plt.close(fig)
+
+
+def _column(c: dict) -> tuple[str, str, str]:
+    return c["world"], c["traffic"], c["estimator"]

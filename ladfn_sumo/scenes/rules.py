@@ -13,7 +13,8 @@ five scenes and every generated one are held to the same rules:
   facade distance inside ``RULES.rich_facade`` of the road centre, and *poor* stretches
   between them (ground and trees far apart on both sides); the side opposite a rich
   block is poor too, so where the ego drives decides what it sees; the first rich block
-  starts within the first 60 % of the run;
+  starts within the first 60 % of the run; in a *lone* world (``Rules.lone``, the regime
+  map's test of the closeness curve) one rich block runs the whole way and nothing else stands;
 - traffic (dynamic scenes): up to two vans at the ego's cruise speed with SUMO's speed
   deviation 0, in the lanes next to the ego's, within a few metres of it, at least one
   on the side of the first rich block (between the ego and the features, occluding
@@ -60,6 +61,10 @@ class Rules:
     # True: the first van in the lane on the first rich block's side (between the ego and the features), a
     # second on the other side by even odds; False: vans only in the lane away from it (beside, never between)
     vans_between: bool = True
+    # True: one rich block along the whole run on one side and nothing else — no poor stretches, no trees — the
+    # closeness curve's world (scenes.stretches) on the rules' road: past ~25 m the lane centre loses the motion
+    # there and hugging holds (docs/regime.md). False: blocks alternate as above (the family's)
+    lone: bool = False
 
 
 RULES = Rules()
@@ -167,6 +172,8 @@ def check(layout: SceneLayout, rules: Rules = RULES) -> list[str]:
         if k and block.kind == layout.blocks[k - 1].kind == "rich" and block.side == layout.blocks[k - 1].side:
             broken.append(f"blocks {k - 1} and {k}: two rich blocks on one side with no poor stretch between")
     rich = [b for b in layout.blocks if b.kind == "rich"]
+    if rules.lone and (len(layout.blocks) != 1 or len(rich) != 1):
+        broken.append(f"{len(layout.blocks)} blocks: a lone world is one rich block along the whole run")
     if not rich or rich[0].start > 0.6 * layout.run_length + 1e-6:
         broken.append("no rich block starts within the first 60 % of the run")
     if at < layout.run_length:
@@ -198,6 +205,9 @@ def draw(seed: int, index: int, rules: Rules = RULES) -> SceneLayout:
     at, side = 0.0, int(rng.choice([-1, 1]))
     first_poor = min(rules.poor_length[1], 0.6 * run_length)  # a rich block starts within 60 % of the run
     kind = "rich" if rng.uniform() < 0.5 or first_poor < rules.poor_length[0] else "poor"
+    if rules.lone:
+        blocks.append(Block("rich", 0.0, round(run_length, 1), side, round(float(rng.uniform(*rules.rich_facade)), 1)))
+        at = run_length
     while at < run_length:
         if kind == "poor" and not blocks:
             blocks.append(Block("poor", 0.0, round(float(rng.uniform(rules.poor_length[0], first_poor)), 1)))
@@ -258,7 +268,7 @@ def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RUL
 def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random.Generator) -> str:
     """Rich blocks: a row of buildings along their side, facades at the block's distance
     (each building's own within 1 m of it, inside the band); everywhere else, both sides:
-    trees far apart (poor). Arc lengths of the blocks count from the ego's start."""
+    trees far apart (poor), but in a lone world (``rules.lone``) nothing. Arc lengths of the blocks count from the ego's start."""
     line = Polyline(centre)
     lines: list[str] = []
     end = line.length
@@ -280,7 +290,7 @@ def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random
             corners += list(line.beside(front[::-1], block.side * (facade + depth)))
             lines.append(building_poly(f"b{len(lines)}", corners, rng.uniform(8.0, 22.0)))
             at += frontage + float(rng.uniform(2.0, 5.0))
-    for side in (1, -1):
+    for side in () if rules.lone else (1, -1):  # a lone world has its facade row and nothing else
         along = float(rng.uniform(0.0, rules.poor_tree_spacing[0]))
         while along < end:
             if not rich_at(along, side):

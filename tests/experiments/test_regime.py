@@ -19,7 +19,7 @@ from ladfn_sumo.scenes import rules as scene_rules
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.mark.parametrize("cell", regime.cells(), ids=lambda c: c.name)
+@pytest.mark.parametrize("cell", regime.cells(worlds=tuple(regime.WORLDS)), ids=lambda c: c.name)
 def test_every_cell_draws_layouts_inside_its_band_and_with_its_traffic(cell):
     for k in range(12):
         layout = scene_rules.draw(0, k, cell.rules)
@@ -35,6 +35,25 @@ def test_every_cell_draws_layouts_inside_its_band_and_with_its_traffic(cell):
             assert layout.traffic and rich[0].side not in sides  # vans only away from the features
         else:
             assert rich[0].side in sides  # a van between the ego and the features
+
+
+def test_a_lone_world_is_one_facade_row_along_the_whole_run_and_nothing_else(tmp_path):
+    from ladfn_sumo.scenes.road import netconvert
+
+    cell = regime.Cell((26.0, 28.0), "none", world="lone")
+    layout = scene_rules.draw(0, 3, cell.rules)
+    (block,) = layout.blocks
+    assert block.kind == "rich" and block.start == 0.0 and block.length == layout.run_length
+    assert cell.name == "lone_f26-28_none"
+    sumocfg = scene_rules.write(layout, tmp_path / "scene", netconvert(), cell.rules)
+    poly = sumocfg.with_name(f"{layout.name}.poly.xml").read_text()
+    assert "<poi" not in poly and poly.count("<poly") > 5  # buildings, no trees
+    family = scene_rules.write(scene_rules.draw(0, 3, regime.Cell((26.0, 28.0), "none").rules), tmp_path / "rules",
+                               netconvert(), regime.Cell((26.0, 28.0), "none").rules)
+    assert "<poi" in family.with_name(f"{layout.name}.poly.xml").read_text()  # the family's poor stretches have trees
+    with pytest.raises(LadfnError, match="lone world"):
+        scene_rules.write(scene_rules.draw(0, 3, regime.Cell((26.0, 28.0), "none").rules), tmp_path / "bad",
+                          netconvert(), cell.rules)
 
 
 def test_scene_k_is_the_same_road_in_every_cell():

@@ -54,12 +54,27 @@ def test_the_error_a_turn_makes_is_counted_near_it_and_drift_elsewhere(tmp_path)
             for line in done.stdout.splitlines() if line.startswith("| sceneX | loam |")}
     # 261 changes from 4 s on; near the turn (9.5-13 s) 36 of them: 36 x 0.002 + the turn's 0.5; elsewhere 225 x 0.002.
     # Across the road: ticks 199-239 move faster than 0.3 m/s, +-1 s around them is 61 changes: 0.2 m + 61 mm;
-    # elsewhere 200 x 1 mm; 61 of 261 is 23 % of the time
-    assert rows["ladfn"] == ["1", "0.572", "0.450", "14 %", "1.098", "0.2610", "0.2000", "23 %"]
-    assert rows["stanley"] == ["1", "0.000", "0.522", "0 %", "0.598", "0.0000", "0.2610", "0 %"]
+    # elsewhere 200 x 1 mm; 61 of 261 is 23 % of the time; per second 261 mm in 6.1 s and 200 mm in 20 s;
+    # 3.5 m sideways in all and from start to end (one move and a hold)
+    assert rows["ladfn"] == ["1", "0.572", "0.450", "14 %", "1.098", "0.2610", "0.2000", "23 %", "42.79 / 10.00",
+                             "3.5 / 3.5"]
+    assert rows["stanley"] == ["1", "0.000", "0.522", "0 %", "0.598", "0.0000", "0.2610", "0 %", "- / 10.00",
+                               "0.0 / 0.0"]
     with_imu = next(line for line in done.stdout.splitlines() if line.startswith("| sceneX | loam+full | ladfn |"))
     assert [c.strip() for c in with_imu.split("|")[4:-1]] == ["1", "0.072", "0.450", "14 %", "0.598", "0.0000",
-                                                              "0.2610", "0 %"]
+                                                              "0.2610", "0 %", "- / 10.00", "0.0 / 0.0"]
+
+
+def test_weaving_travels_further_than_it_ends_up(tmp_path):
+    # out 2 m and back, then 3.5 m out: 7.5 m sideways in all, 3.5 m from where it began
+    k = np.arange(N)
+    y = np.interp(k, [0, 60, 90, 120, 150, 200, 240, N], [0, 0, 2, 2, 0, 0, 3.5, 3.5])
+    _trace(tmp_path / "sweep" / "sceneX" / "loam" / "ladfn" / "r45" / "s0" / "trace.csv", np.zeros(N),
+           np.zeros(N), y)
+    done = _run(tmp_path / "sweep")
+    assert done.returncode == 0, done.stderr
+    row = next(line for line in done.stdout.splitlines() if line.startswith("| sceneX | loam | ladfn |"))
+    assert row.split("|")[-2].strip() == "7.5 / 3.5"
 
 
 def test_group_merges_scenes_by_the_regex_and_a_bad_one_is_refused(tmp_path):
