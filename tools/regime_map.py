@@ -5,13 +5,13 @@ a van between the ego and the features) — a family of scenes is drawn from the
 (``scenes.rules``) with that one parameter moved, and the four methods drive each (the
 unfiltered pair only where there is no traffic), 45 m, seed 0, with each estimator.
 
-    python tools/regime_map.py                  # 4 bands x 3 traffic x loam, loam+full, 6 scenes a cell
+    python tools/regime_map.py                  # 4 bands x 3 traffic x loam, loam+full, 8 scenes a cell
     python tools/regime_map.py --scenes 12 --bands 18-20 22-24 --traffic none between
     python tools/regime_map.py --quick          # two cells, one scene each, loam: a minute-scale check
     python tools/regime_map.py --worlds lone --traffic none --bands 18-20 22-24 26-28   # the curve's world
     python tools/regime_map.py --backend ray --address HEAD:6379   # as Ray tasks (pip install ray)
 
-The default grid is 480 runs of 100-150 m: 90 minutes on this 2-core machine (--jobs 2),
+The default grid is 640 runs of 100-150 m: 112 minutes on this 2-core machine (--jobs 2),
 measured (docs/regime.md has its reading; the copy is tools/reference/regime/). The runs are
 the sweep's (``experiments.sweep``: a folder a run, finished runs skipped, so an interrupted
 map resumes; Ctrl-C stops it cleanly), the scenes written once into OUT/scenes/ and kept.
@@ -55,7 +55,7 @@ def span(text: str) -> tuple[float, float]:
 
 def parse(argv=None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--scenes", type=int, default=6, help="scenes a cell (scene k is the same road in every cell)")
+    parser.add_argument("--scenes", type=int, default=8, help="scenes a cell (scene k is the same road in every cell)")
     parser.add_argument("--seed", type=int, default=0, help="the family seed the cells' scenes are drawn by")
     parser.add_argument("--bands", nargs="+", type=span, default=list(regime.BANDS),
                         help="the rich blocks' facade distance from the road centre, LOW-HIGH [m] (default: "

@@ -105,7 +105,9 @@ def test_quick_is_two_cells_of_one_short_scene_with_loam():
     quick = regime_map.parse(["--quick"])
     assert (quick.bands, quick.traffic, quick.scenes, quick.estimators, quick.run) == (
         [(22.0, 24.0)], ["none", "between"], 1, ["loam"], (60.0, 60.0))
-    assert regime_map.parse([]).run == regime.RUN and len(regime_map.parse([]).bands) == len(regime.BANDS)
+    default = regime_map.parse([])
+    assert default.run == regime.RUN and len(default.bands) == len(regime.BANDS) and default.scenes == 8
+    assert default.worlds == ["rules"]
 
 
 def test_a_quick_map_end_to_end_then_resume_runs_nothing(tmp_path):
@@ -123,7 +125,7 @@ def test_a_quick_map_end_to_end_then_resume_runs_nothing(tmp_path):
     with open(out / "results.csv") as handle:
         runs = list(csv.DictReader(handle))
     assert len(runs) == 6 and all(r["end_reason"] == "goal" for r in runs)
-    assert (out / "heatmap.png").is_file() and "| 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
+    assert (out / "heatmap.png").is_file() and "| rules | 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0, second.stderr[-2000:]
     assert "6 runs, 6 already done, 0 to run" in second.stdout
