@@ -38,9 +38,9 @@ from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, inte
 from ladfn_sumo.experiments import backends, regime, sweep  # noqa: E402
 from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
 
-CELL_COLUMNS = ("world", "band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg", "low_avg",
-                "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley", "departures_ladfn",
-                "collisions_stanley", "collisions_ladfn")
+CELL_COLUMNS = ("world", "band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg",
+                "low_avg", "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley",
+                "departures_ladfn", "collisions_stanley", "collisions_ladfn")
 
 
 def span(text: str) -> tuple[float, float]:

@@ -16,8 +16,9 @@ scenes), the mean over its runs of |yaw error made near turns| and |made elsewhe
 the share of the time near turns, and the mean |final yaw error| [deg]; the xy error [m]
 grown while the car moves across the road and elsewhere, the share of the time moving
 across, the same growth per second of each (pooled over the runs: where the car is,
-closeness shows here, not in the totals, which depend on how long it spent there), and how far it moved sideways in all against how far it ended from where it began
-(travel close to net: one move to a side and a hold; travel well above net: weaving).
+closeness shows here, not in the totals, which depend on how long it spent there), and how
+far it moved sideways in all against how far it ended from where it began (travel close to
+net: one move to a side and a hold; travel well above net: weaving).
 """
 
 from __future__ import annotations
@@ -108,7 +109,8 @@ def main() -> None:
         rates = " / ".join(f"{1000 * grown / seconds:.2f}" if seconds else "-"
                            for grown, seconds in ((pooled[4], pooled[7]), (pooled[5], pooled[8])))
         print(f"| {scene} | {estimator} | {method} | {len(values)} | {near:.3f} | {far:.3f} | {100 * share:.0f} % "
-              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % | {rates} | {travel:.1f} / {net:.1f} |")
+              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % | {rates} "
+              f"| {travel:.1f} / {net:.1f} |")
 
 
 if __name__ == "__main__":

@@ -116,8 +116,7 @@ def summarise(cell: Cell, rows: list[dict], estimator: str) -> list[dict]:
             continue
         pair_rows = [r for r in rows if r["label"] in (base, ladfn)]
         figures = {"world": cell.world, "band": f"{cell.band[0]:g}-{cell.band[1]:g}", "traffic": cell.traffic,
-                   "estimator": estimator,
-                   "pair": pair, "scenes": len({r["scene"] for r in pair_rows})}
+                   "estimator": estimator, "pair": pair, "scenes": len({r["scene"] for r in pair_rows})}
         stanley = [100.0 * r["final_drift_m"] / r["distance_m"] for r in pair_rows
                    if r["label"] == base and r["distance_m"]]
         figures["stanley_final_pct"] = float(np.median(stanley)) if stanley else float("nan")
@@ -141,8 +140,8 @@ def markdown(table: list[dict]) -> str:
     for c in table:
         cells_ = [_interval(c["ratio_avg"], c["low_avg"], c["high_avg"]), _interval(c["ratio_final"], c["low_final"],
                                                                                     c["high_final"])]
-        lines.append(f"| {c['world']} | {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} | {c['scenes']} | {c['pairs']} | "
-                     f"{c['stanley_final_pct']:.2f} | " + " | ".join(cells_)
+        lines.append(f"| {c['world']} | {c['band']} | {c['traffic']} | {c['estimator']} | {c['pair']} "
+                     f"| {c['scenes']} | {c['pairs']} | {c['stanley_final_pct']:.2f} | " + " | ".join(cells_)
                      + f" | {c['departures_stanley']} / {c['departures_ladfn']} | {c['collisions_stanley']} / "
                      f"{c['collisions_ladfn']} |")
     return "\n".join(lines) + "\n"

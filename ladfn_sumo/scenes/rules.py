@@ -268,7 +268,8 @@ def write(layout: SceneLayout, folder: Path, netconvert: str, rules: Rules = RUL
 def _world(centre: np.ndarray, layout: SceneLayout, rules: Rules, rng: np.random.Generator) -> str:
     """Rich blocks: a row of buildings along their side, facades at the block's distance
     (each building's own within 1 m of it, inside the band); everywhere else, both sides:
-    trees far apart (poor), but in a lone world (``rules.lone``) nothing. Arc lengths of the blocks count from the ego's start."""
+    trees far apart (poor), but in a lone world (``rules.lone``) nothing. Arc lengths of the
+    blocks count from the ego's start."""
     line = Polyline(centre)
     lines: list[str] = []
     end = line.length

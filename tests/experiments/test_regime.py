@@ -125,7 +125,8 @@ def test_a_quick_map_end_to_end_then_resume_runs_nothing(tmp_path):
     with open(out / "results.csv") as handle:
         runs = list(csv.DictReader(handle))
     assert len(runs) == 6 and all(r["end_reason"] == "goal" for r in runs)
-    assert (out / "heatmap.png").is_file() and "| rules | 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
+    assert (out / "heatmap.png").is_file()
+    assert "| rules | 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0, second.stderr[-2000:]
     assert "6 runs, 6 already done, 0 to run" in second.stdout
