@@ -23,7 +23,7 @@ from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
-from ladfn_sumo.loop.route import LanePlan, signal_says_stop, stop_speed
+from ladfn_sumo.loop.route import CURVE_ACCEL, LanePlan, signal_says_stop, stop_speed
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -37,6 +37,10 @@ STOP_MARGIN = 1.0  # [m] the front stops this far before a stop line
 MIN_GAP = 2.5  # [m] kept to the vehicle ahead at a standstill (SUMO's default minGap)
 LAG = 1.0  # [s] the speed controller's time constant (1 / speed.gain): the bends ahead it must slow for
 SAME_WAY = math.cos(math.radians(45.0))  # a vehicle within 45 deg of the ego's heading goes its way
+# [m] through a junction and this far after it the speed also waits for the car to straighten: out of a tight
+# turn the path ahead is straight, but a car still turning at 30-50 deg/s that speeds up runs wide and Stanley's
+# correction leaves the road (the junction benchmark, oracle: 2 of 30 routes, docs/closed-loop.md)
+EXIT = 20.0
 
 
 def lap(timing: dict, stage: str, since: float) -> float:
@@ -179,6 +183,9 @@ class Decider:
         nor (when following the lane) the vehicle ahead in it and a vehicle beside it in the
         lane a lane change moves to."""
         speed = min(speed, self.lanes.speed_at(s, 2.0 * car.speed * LAG))
+        if any(s0 - self.half <= s <= s1 + EXIT for s0, s1 in self.junctions):  # the car's own bend, at the limit
+            curvature = abs(math.tan(car.steer)) / self.config.stanley.wheelbase
+            speed = min(speed, math.sqrt(CURVE_ACCEL / max(curvature, 1e-9)))
         front = s + self.half
         for stop in self.lanes.stops:
             if stop.s > front - 0.5:  # the next stop line ahead

@@ -117,3 +117,25 @@ def test_the_benchmarks_routes_are_fixed_by_their_seed_and_turn(tmp_path):
             for e, a in (("goal", 2.1), ("road departure", 3.4))]
     table = junctions.summary_markdown(rows, 3.0)
     assert "| oracle | LADFN | 2 | 1 | 0 | 1 | 0 | 2 | 2 | 0 | 0 | 3.40 (over 3) |" in table
+
+
+def test_out_of_a_tight_right_turn_the_car_straightens_before_it_speeds_up(tmp_path):
+    """Route 7 of the benchmark's seed 0 (the 4 x 4 grid, C3D3 D3D2 D2C2, a right turn from
+    the right lane): accelerating while still turning at 30-50 deg/s, Vanilla Stanley ran
+    wide and its correction left the road 93 m in; the speed now waits for the car's own
+    bend through the junction and just after it (stages.EXIT)."""
+    from ladfn_sumo.experiments import junctions
+
+    nets = junctions.networks(tmp_path / "networks", ROOT)
+    spec = junctions.draw(0, 7, nets)
+    assert spec.edges == ("C3D3", "D3D2", "D2C2") and "r" in spec.turns
+    out = tmp_path / "run"
+    run_main([str(junctions.write(spec, nets, tmp_path / "routes")), "--method", "stanley", "--odometry", "oracle",
+              "--out", str(out), "--quiet"])
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["end_reason"] == "goal" and m["turn_lateral_accel_max"] <= LATERAL_LIMIT
+    trace = np.genfromtxt(out / "trace.csv", delimiter=",", names=True)
+    # out of the junction (s 85-100 m) the swing back still reaches 4 m/s^2 — not yet within the bound (the issue's
+    # note) — but at under 6 m/s: before, the car was at 7 m/s there and left the road
+    swing = (trace["s_m"] > 85.0) & (trace["s_m"] < 100.0)
+    assert np.max(trace["speed_ms"][swing]) < 6.0
