@@ -126,9 +126,10 @@ class Decider:
     of one lane (no lateral choice; the MDP's roads have 2-5), else
     the planner's path, replanned every ``planner.replan_every`` seconds, with its commanded
     speeds step by step (each ``planner.step_duration``), as the MDP assumed. For both, the
-    speed is capped by the path ahead's bends and by a red or yellow signal at the next stop
-    line; when following the lane, also by the vehicle ahead in it (SUMO's Krauss safe
-    speed) and, before a lane change the route needs, by a vehicle in the lane it moves to."""
+    speed is capped by the path ahead's bends, through a junction and ``EXIT`` metres after
+    it by the car's own bend, and by a red or yellow signal at the next stop line; when
+    following the lane, also by the vehicle ahead in it (SUMO's Krauss safe speed) and,
+    before a lane change the route needs, by a vehicle in the lane it moves to."""
 
     def __init__(self, config: RunConfig, planner, plan: LanePlan, cruise: float, length: float,
                  timing: dict) -> None:
@@ -179,9 +180,9 @@ class Decider:
         return any(s0 - hold <= s + self.half and s - self.half <= s1 for s0, s1 in self.junctions)
 
     def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following) -> float:
-        """``speed`` [m/s] no faster than the bends ahead and the next stop line at red allow,
-        nor (when following the lane) the vehicle ahead in it and a vehicle beside it in the
-        lane a lane change moves to."""
+        """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own)
+        and the next stop line at red allow, nor (when following the lane) the vehicle ahead
+        in it and a vehicle beside it in the lane a lane change moves to."""
         speed = min(speed, self.lanes.speed_at(s, 2.0 * car.speed * LAG))
         if any(s0 - self.half <= s <= s1 + EXIT for s0, s1 in self.junctions):  # the car's own bend, at the limit
             curvature = abs(math.tan(car.steer)) / self.config.stanley.wheelbase
