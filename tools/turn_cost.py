@@ -28,6 +28,7 @@ import re
 import sys
 from collections import defaultdict
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -41,11 +42,23 @@ BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near
 LATERAL, ACROSS = 0.3, 10  # [m/s] moving across the road above this true dY/dt; ticks around it that count
 
 
-def split(trace: Path, rate: float) -> tuple[float, ...]:
-    """(|yaw error made near turns|, |made elsewhere|, share of ticks near turns, |final yaw error|,
-    xy error made while the car moves across the road, made elsewhere, share of ticks moving across,
-    seconds moving across, seconds elsewhere, sideways travel [m], |net sideways move| [m]), all but the
-    travel after ``START_S``."""
+class Split(NamedTuple):
+    """One run's figures (all but the sideways travel after ``START_S``)."""
+
+    near: float  # [deg] |yaw error made near turns|
+    elsewhere: float  # [deg] |made elsewhere|
+    near_share: float  # of the ticks near turns
+    final: float  # [deg] |final yaw error|
+    xy_across: float  # [m] xy error grown while the car moves across the road
+    xy_elsewhere: float  # [m] grown elsewhere
+    across_share: float  # of the ticks moving across
+    seconds_across: float  # [s]
+    seconds_elsewhere: float  # [s]
+    travel: float  # [m] sideways in all, the whole run (the start ramp's moves too)
+    net: float  # [m] |where it ended sideways from where it began|
+
+
+def split(trace: Path, rate: float) -> Split:
     data = np.atleast_1d(np.genfromtxt(trace, delimiter=",", names=True))  # a one-tick run is one row
     t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
     near, across = np.zeros(len(t), dtype=bool), np.zeros(len(t), dtype=bool)
@@ -57,14 +70,15 @@ def split(trace: Path, rate: float) -> tuple[float, ...]:
     change, later = np.diff(error), t[1:] >= START_S
     grown = np.diff(data["xy_error_m"])  # signed: what the xy error grew by, tick to tick
     y = data["y_m"]
-    travel, net = float(np.abs(np.diff(y)).sum()), abs(float(y[-1] - y[0]))  # the whole run: the start ramp's moves too
+    travel, net = float(np.abs(np.diff(y)).sum()), abs(float(y[-1] - y[0]))
     if not later.any():
-        return 0.0, 0.0, 0.0, abs(float(error[-1])), 0.0, 0.0, 0.0, 0.0, 0.0, travel, net
-    dt = np.diff(t)
-    return (abs(float(change[near[1:] & later].sum())), abs(float(change[~near[1:] & later].sum())),
-            float(near[1:][later].mean()), abs(float(error[-1])), float(grown[across[1:] & later].sum()),
-            float(grown[~across[1:] & later].sum()), float(across[1:][later].mean()),
-            float(dt[across[1:] & later].sum()), float(dt[~across[1:] & later].sum()), travel, net)
+        return Split(0.0, 0.0, 0.0, abs(float(error[-1])), 0.0, 0.0, 0.0, 0.0, 0.0, travel, net)
+    dt, turning, moving = np.diff(t), near[1:] & later, across[1:] & later
+    cruising = ~across[1:] & later
+    return Split(abs(float(change[turning].sum())), abs(float(change[~near[1:] & later].sum())),
+                 float(near[1:][later].mean()), abs(float(error[-1])), float(grown[moving].sum()),
+                 float(grown[cruising].sum()), float(across[1:][later].mean()), float(dt[moving].sum()),
+                 float(dt[cruising].sum()), travel, net)
 
 
 def main() -> None:
@@ -104,13 +118,12 @@ def main() -> None:
                                                                 if key[1:] == (estimator, method) for v in values]
     for (scene, estimator, method), values in sorted(runs.items(), key=lambda item: (item[0][0].startswith("all "),
                                                                                       item[0])):
-        near, far, share, final, across, rest, moving, _, _, travel, net = np.mean(values, axis=0)
-        pooled = np.sum(values, axis=0)
-        rates = " / ".join(f"{1000 * grown / seconds:.2f}" if seconds else "-"
-                           for grown, seconds in ((pooled[4], pooled[7]), (pooled[5], pooled[8])))
-        print(f"| {scene} | {estimator} | {method} | {len(values)} | {near:.3f} | {far:.3f} | {100 * share:.0f} % "
-              f"| {final:.3f} | {across:.4f} | {rest:.4f} | {100 * moving:.0f} % | {rates} "
-              f"| {travel:.1f} / {net:.1f} |")
+        m, pooled = Split(*np.mean(values, axis=0)), Split(*np.sum(values, axis=0))
+        rates = " / ".join(f"{1000 * grown / seconds:.2f}" if seconds else "-" for grown, seconds in (
+            (pooled.xy_across, pooled.seconds_across), (pooled.xy_elsewhere, pooled.seconds_elsewhere)))
+        print(f"| {scene} | {estimator} | {method} | {len(values)} | {m.near:.3f} | {m.elsewhere:.3f} "
+              f"| {100 * m.near_share:.0f} % | {m.final:.3f} | {m.xy_across:.4f} | {m.xy_elsewhere:.4f} "
+              f"| {100 * m.across_share:.0f} % | {rates} | {m.travel:.1f} / {m.net:.1f} |")
 
 
 if __name__ == "__main__":
