@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import signal
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 from typing import NoReturn
 
@@ -58,6 +59,20 @@ def check_interrupt() -> None:
     Ctrl-C that lands there would else be lost and the run go on. The loop calls this a tick."""
     if _signalled:
         raise KeyboardInterrupt
+
+
+@contextmanager
+def held_signals():
+    """Ctrl-C and SIGTERM held back until the block ends (then delivered): around what must not
+    be cut half-way — a folder's commit, and open3d's initialisation, which, cut by the
+    signal, leaves the interpreter unable to exit with its status (1, or death by SIGINT,
+    after the one-line message: 2 of 24 SIGTERMs at 8 s into a run under load)."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
 
 
 def caused_by_interrupt(error: BaseException) -> bool:

@@ -11,7 +11,6 @@ import csv
 import json
 import os
 import shutil
-import signal
 import tempfile
 from pathlib import Path
 
@@ -20,7 +19,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import open3d as o3d  # noqa: E402
+
+from ladfn_sumo.errors import held_signals  # noqa: E402
+
+with held_signals():  # errors.held_signals: its initialisation must not be cut
+    import open3d as o3d  # noqa: E402
 
 from ladfn_sumo.experiments.outputs import tum_text  # noqa: E402
 from ladfn_sumo.experiments.plots import draw_layout, _fill  # noqa: E402
@@ -72,14 +75,10 @@ def write_files(out: Path, files: dict[str, bytes]) -> Path:
 def _commit(stage: Path, out: Path, names) -> None:
     """Move the staged files into ``out``, with Ctrl-C and SIGTERM held back until all are
     there: an interrupted run leaves either the earlier folder or the new one, never a mix."""
-    held = {signal.SIGINT, signal.SIGTERM}
-    signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    try:
+    with held_signals():
         out.mkdir(exist_ok=True)
         for name in names:  # metrics.json last: its presence means the folder is complete
             os.replace(stage / name, out / name)
-    finally:
-        signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
 
 
 def write_trace(path: Path, trace: dict[str, np.ndarray]) -> None:

@@ -36,9 +36,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import open3d as o3d
 
-from ladfn_sumo.errors import OutputError
+from ladfn_sumo.errors import OutputError, held_signals
+
+with held_signals():  # errors.held_signals: its initialisation must not be cut
+    import open3d as o3d
 from ladfn_sumo.geometry import invert
 from ladfn_sumo.sensor.lidar import LidarConfig
 from ladfn_sumo.tum import tum_text

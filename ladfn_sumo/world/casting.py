@@ -22,8 +22,10 @@ class Caster(Protocol):
 
 class Open3dCaster:
     def __init__(self, vertices: np.ndarray, faces: np.ndarray, threads: int = 0) -> None:
-        import open3d as o3d
+        from ladfn_sumo.errors import held_signals
 
+        with held_signals():  # errors.held_signals: its initialisation must not be cut
+            import open3d as o3d
         self._o3d = o3d
         self._threads = threads or os.cpu_count() or 1  # explicit: open3d's own default may be capped
         self._scene = o3d.t.geometry.RaycastingScene(nthreads=threads)
