@@ -21,7 +21,7 @@ allows, and the signals at its stop lines.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -62,7 +62,7 @@ class LanePlan:
 
     def __init__(self, frame: RouteFrame, route: Route, end: float, curvature_rate: float = math.inf) -> None:
         """``curvature_rate`` [1/(m s)]: how fast the car's steering can change its path's curvature."""
-        self.frame, self.curvature_rate = frame, curvature_rate
+        self.frame, self.curvature_rate, self.route, self.end = frame, curvature_rate, route, end
         s = np.arange(route.start - 5.0, end, STEP)
         points, along, self.stops = [], [], []
         lanes = self._lanes(route)
@@ -87,6 +87,12 @@ class LanePlan:
         self.path = ArcSpline(points[keep])
         self.along = along[keep]  # [m] frame arc length of each of the path's points
         self._limits: np.ndarray | None = None
+
+    def rejoined(self, s: float, y: float) -> LanePlan:
+        """The lane path from the lane nearest Y ``y`` at arc length ``s`` on: where LADFN hands
+        the car back to the route's lanes before a junction, its move to a lane that leads on
+        is one of ``changes``, yielded to as the route's own are."""
+        return LanePlan(self.frame, replace(self.route, start=s, lane=y), self.end, self.curvature_rate)
 
     def _lanes(self, route: Route) -> list:
         """Per section: Y of the lane path over s (an edge), or the way taken (a junction)."""
@@ -153,7 +159,7 @@ class _LaneLine:
         self.y0, self.y1 = centres[min(arrive, len(centres) - 1)], centres[min(leave, len(centres) - 1)]
         self.change = None
         if self.y0 != self.y1:
-            length = min(CHANGE, max(section.s1 - section.s0 - 10.0, 5.0))
+            length = change_length(section)
             begin = section.s1 - 5.0 - length
             self.change = LaneChange(begin, begin + length, self.y0, self.y1)
 
@@ -166,6 +172,12 @@ class _LaneLine:
 
 
 _lane_line = _LaneLine
+
+
+def change_length(section: RoadSection) -> float:
+    """[m] the lane path's change to a lane that leads on, on ``section``: up to ``CHANGE``
+    metres, ending 5 m before the edge does."""
+    return min(CHANGE, max(section.s1 - section.s0 - 10.0, 5.0))
 
 
 def stop_speed(distance: float, brake: float = BRAKE) -> float:

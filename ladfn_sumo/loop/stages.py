@@ -23,7 +23,7 @@ from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
-from ladfn_sumo.loop.route import CURVE_ACCEL, LanePlan, signal_says_stop, stop_speed
+from ladfn_sumo.loop.route import CURVE_ACCEL, LanePlan, change_length, signal_says_stop, stop_speed
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -41,6 +41,10 @@ SAME_WAY = math.cos(math.radians(45.0))  # a vehicle within 45 deg of the ego's 
 # turn the path ahead is straight, but a car still turning at 30-50 deg/s that speeds up runs wide and Stanley's
 # correction leaves the road (the junction benchmark, oracle: 2 of 30 routes, docs/closed-loop.md)
 EXIT = 20.0
+# [m] LADFN in a lane that does not lead through the junction ahead hands back to the route's lanes this far
+# before its move to one that does begins: room to wait there for a gap, as a planned change does (the junction
+# benchmark: handed back 30 m before the junction, its move did not yield and met a van, 2 of 30 routes)
+REJOIN = 15.0
 
 
 def lap(timing: dict, stage: str, since: float) -> float:
@@ -141,6 +145,11 @@ class Decider:
         self.speeds = np.array([cruise])  # [m/s] the plan's commanded speed per planner step
         self.plan_start, self.next_plan = 0.0, 0.0  # [s]
         self.junctions = [(sec.s0, sec.s1) for sec in self.frame.sections if sec.junction]
+        # per junction: the edge before it and that edge's lanes that lead through it
+        sections = self.frame.sections
+        self.entries = [(sections[k - 1], {min(c.from_index, len(sections[k - 1].lane_centres) - 1)
+                                           for c in sec.connections})
+                        for k, sec in enumerate(sections) if sec.junction and k > 0]
         self._lane_offsets = self.frame.to_frenet(plan.path.position(plan.path.s))[:, 1]  # Y of the lane path
 
     def __call__(self, t: float, seen: Estimate, car: BicycleState, traffic: tuple[VehicleBox, ...],
@@ -148,7 +157,8 @@ class Decider:
         clock = time.perf_counter()
         pc = self.config.planner
         (s_est, y_est), = self.frame.to_frenet(np.array([seen.box[:2]]))
-        at_junction = self._near_junction(s_est, pc.junction_hold)
+        at_junction = self._near_junction(s_est, pc.junction_hold) or \
+            (self.planner is not None and self._must_rejoin(s_est, y_est))
         holding = self.planner is None or t < pc.start_hold or at_junction or \
             len(self.frame.section(s_est).lane_centres) < 2  # one lane: no lateral choice, as the MDP never saw
         replan = not holding and (t >= self.next_plan or self.path is self.lanes.path)
@@ -160,6 +170,9 @@ class Decider:
             k = int((t - self.plan_start) / pc.step_duration + 1e-9)
             speed = float(self.speeds[min(k, len(self.speeds) - 1)])
         else:
+            if self.path is not self.lanes.path:  # LADFN hands back: the route's lanes from the lane it is in
+                self.lanes = self.lanes.rejoined(s_est, float(y_est))
+                self._lane_offsets = self.frame.to_frenet(self.lanes.path.position(self.lanes.path.s))[:, 1]
             self.path = self.lanes.path
             speed = self.cruise if at_junction else self._traffic_speed(car, traffic)  # at a junction: the caps
         speed = self._capped(speed, s_est, car, around, signals or {}, holding)
@@ -178,6 +191,15 @@ class Decider:
 
     def _near_junction(self, s: float, hold: float) -> bool:
         return any(s0 - hold <= s + self.half and s - self.half <= s1 for s0, s1 in self.junctions)
+
+    def _must_rejoin(self, s: float, y: float) -> bool:
+        """Whether the car is on the edge before a junction in a lane that does not lead
+        through it, and near enough that its move to one that does must begin soon."""
+        for edge, leading in self.entries:
+            if edge.s0 <= s < edge.s1:
+                lane = int(np.argmin([abs(c - y) for c in edge.lane_centres]))
+                return lane not in leading and s + self.half >= edge.s1 - 5.0 - change_length(edge) - REJOIN
+        return False
 
     def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following) -> float:
         """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own)

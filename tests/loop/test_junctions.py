@@ -139,3 +139,53 @@ def test_out_of_a_tight_right_turn_the_car_straightens_before_it_speeds_up(tmp_p
     # note) — but at under 6 m/s: before, the car was at 7 m/s there and left the road
     swing = (trace["s_m"] > 85.0) & (trace["s_m"] < 100.0)
     assert np.max(trace["speed_ms"][swing]) < 6.0
+
+
+def test_ladfn_hands_back_before_a_junction_from_its_own_lane_and_waits_there_for_a_gap(tmp_path):
+    # the route turns left first: only the left lane leads on. LADFN in the right lane is handed back to the
+    # route's lanes early enough that the move across begins ahead of it, and a van beside it in the left lane
+    # holds it back before the move, as a lane change the route plans is held (REJOIN)
+    from ladfn_sumo.config import load_config
+    from ladfn_sumo.loop.route import change_length, stop_speed
+    from ladfn_sumo.loop.stages import REJOIN, Decider, Estimate
+    from ladfn_sumo.control.vehicle import BicycleState
+    from ladfn_sumo.planning.planner import Planner
+    from ladfn_sumo.simulation.vehicles import VehicleBox
+
+    subprocess.run([sumo_tool("netgenerate"), "--grid", "--grid.number", "3", "--grid.length", "200",
+                    "--default.lanenumber", "2", "--tls.guess", "true", "--no-turnarounds", "true",
+                    "-o", str(tmp_path / "grid.net.xml")], check=True, capture_output=True)
+    frame = route_frame(load_network(tmp_path / "grid.net.xml"), ("C0C1", "C1B1", "B1B2"), "grid")
+    edge, junction = frame.sections[:2]
+    right, left = edge.lane_centres
+    assert {way.from_index for way in junction.connections} == {1}  # the left turn: from the left lane only
+    config = load_config(None, {"run": {"method": "ladfn"}})
+    length = 4.5
+    begin = edge.s1 - 5.0 - change_length(edge)  # where the move to the left lane begins
+
+    def at(s, y, speed=8.0):
+        (x, yw), ahead = frame.to_world(np.array([[s, y], [s + 1.0, y]]))
+        yaw = float(np.arctan2(*(ahead - (x, yw))[::-1]))
+        return Estimate.at_rest(VehicleBox("ego", x, yw, yaw, length, 1.9, 1.5, speed)), \
+            BicycleState(x, yw, yaw, speed), yaw
+
+    def decide(traffic):
+        plan = LanePlan(frame, Route(5.0, frame.length - 40.0, left, 100.0), frame.length - 1.0)
+        decider = Decider(config, Planner(config.planner), plan, 8.0, length, {"planner": 0.0})
+        seen, car, _ = at(begin - REJOIN - 25.0, right)
+        assert decider(10.0, seen, car, ()).path is not decider.lanes.path  # far from the junction: its own plan
+        front = begin - REJOIN + 1.0 - 0.5 * length  # the front just past the hand-back point
+        seen, car, yaw = at(front, right)
+        boxes = tuple(VehicleBox(f"van{k}", *frame.to_world(np.array([[front + dx, left]]))[0], yaw, 6.0, 2.1, 2.6, 8.0)
+                      for k, dx in enumerate(traffic))
+        return decider, decider(10.1, seen, car, boxes), front + 0.5 * length
+
+    decider, free, front = decide(())
+    assert free.path is decider.lanes.path  # handed back ...
+    (change,) = decider.lanes.changes[:1]
+    assert change.before == right and change.after == left and change.begin > front + 10.0  # ... from its own lane
+    y_now = frame.to_frenet(decider.lanes.path.position(np.array([0.0])))[0, 1]
+    assert abs(y_now - right) < 0.1  # the path starts where the car is, not in the route's lane
+    assert free.speed > 7.0
+    _, held, _ = decide((0.0,))  # a van beside it in the left lane
+    assert held.speed <= stop_speed(change.begin - front - 1.0) + 1e-6 < 7.0
