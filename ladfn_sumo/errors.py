@@ -67,12 +67,17 @@ def held_signals():
     be cut half-way — a folder's commit, and open3d's initialisation, which, cut by the
     signal, leaves the interpreter unable to exit with its status (1, or death by SIGINT,
     after the one-line message: 2 of 24 SIGTERMs at 8 s into a run under load)."""
+    global _holding
     held = {signal.SIGINT, signal.SIGTERM}
-    signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    signal.pthread_sigmask(signal.SIG_BLOCK, held)  # one that comes now waits in the kernel ...
+    _holding += 1  # ... and one that came just before, whose handler runs only now, waits here
     try:
         yield
     finally:
+        _holding -= 1
         signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+    if _signalled and not _holding:
+        raise KeyboardInterrupt
 
 
 def caused_by_interrupt(error: BaseException) -> bool:
@@ -91,12 +96,14 @@ def interrupted(what: str) -> NoReturn:
 
 
 _signalled = False  # a SIGINT or SIGTERM has come (interruptible's handlers)
+_holding = 0  # how many held_signals blocks are open
 
 
 def _interrupt(signum, frame) -> None:
     global _signalled
     _signalled = True
-    raise KeyboardInterrupt
+    if not _holding:
+        raise KeyboardInterrupt
 
 
 def check_numbers(args, **rules: tuple[str, float]) -> None:
