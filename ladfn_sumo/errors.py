@@ -64,9 +64,10 @@ def check_interrupt() -> None:
 @contextmanager
 def held_signals():
     """Ctrl-C and SIGTERM held back until the block ends (then delivered): around what must not
-    be cut half-way — a folder's commit, and open3d's initialisation, which, cut by the
-    signal, leaves the interpreter unable to exit with its status (1, or death by SIGINT,
-    after the one-line message: 2 of 24 SIGTERMs at 8 s into a run under load)."""
+    be cut half-way — a folder's commit, and the imports of torch and open3d, whose
+    initialisation, cut by the signal, leaves the interpreter unable to exit with its status
+    (1, or death by SIGINT, after the one-line message: 6 of 54 SIGTERMs 8 s into a run
+    under load, the run's CLI)."""
     global _holding
     held = {signal.SIGINT, signal.SIGTERM}
     signal.pthread_sigmask(signal.SIG_BLOCK, held)  # one that comes now waits in the kernel ...

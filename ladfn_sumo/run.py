@@ -39,7 +39,8 @@ import argparse
 import time
 from pathlib import Path
 
-from ladfn_sumo.errors import LadfnError, caused_by_interrupt, check_numbers, fail, interrupted, interruptible
+from ladfn_sumo.errors import (LadfnError, caused_by_interrupt, check_numbers, fail, held_signals, interrupted,
+                               interruptible)
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -91,8 +92,9 @@ def run(args: argparse.Namespace) -> dict:
     if args.out is not None:  # writable? first: the stages' imports alone take seconds
         check_out(args.out, overwrite=True)
 
-    from ladfn_sumo.config import dump_config, load_config
-    from ladfn_sumo.simulation.scenario import load_scenario
+    with held_signals():  # a Ctrl-C during torch's import is taken after it (errors.held_signals)
+        from ladfn_sumo.config import dump_config, load_config
+        from ladfn_sumo.simulation.scenario import load_scenario
 
     config = load_config(args.config, overrides(args))
     scenario = load_scenario(args.scenario)
@@ -108,8 +110,9 @@ def run(args: argparse.Namespace) -> dict:
               f"({seconds:.0f} s of sweeps at {config.lidar.rate:g} Hz)"
               + ("" if view.available() else "; no run.rrd without rerun-sdk: pip install 'ladfn_sumo[view]'"))
 
-    from ladfn_sumo.experiments.report import write_results
-    from ladfn_sumo.loop import ClosedLoop
+    with held_signals():  # and during open3d's, libsumo's, numba's
+        from ladfn_sumo.experiments.report import write_results
+        from ladfn_sumo.loop import ClosedLoop
 
     loop = ClosedLoop(scenario, config, args.record)
     start = time.perf_counter()
