@@ -126,7 +126,9 @@ class Decider:
     ``planner.junction_hold`` of a junction, where crossing and waiting traffic is no measure
     of the lane's speed and the caps below take over). LADFN: the same until
     ``planner.start_hold``, within ``planner.junction_hold`` metres of a junction and through
-    it (no lane changes there; after the turn the planner sees the new road) and on a road
+    it (no lane changes there; after the turn the planner sees the new road) — from earlier
+    where it is in a lane that does not lead through, handed back from that lane so that its
+    move to one that does is a change it yields for (``REJOIN``) — and on a road
     of one lane (no lateral choice; the MDP's roads have 2-5), else
     the planner's path, replanned every ``planner.replan_every`` seconds, with its commanded
     speeds step by step (each ``planner.step_duration``), as the MDP assumed. For both, the
@@ -147,9 +149,10 @@ class Decider:
         self.junctions = [(sec.s0, sec.s1) for sec in self.frame.sections if sec.junction]
         # per junction: the edge before it and that edge's lanes that lead through it
         sections = self.frame.sections
-        self.entries = [(sections[k - 1], {min(c.from_index, len(sections[k - 1].lane_centres) - 1)
-                                           for c in sec.connections})
+        self.entries = [(sections[k - 1], sec.s1, {min(c.from_index, len(sections[k - 1].lane_centres) - 1)
+                                                   for c in sec.connections})
                         for k, sec in enumerate(sections) if sec.junction and k > 0]
+        self.held_to = -math.inf  # [m] once handed back early, LADFN follows the lanes through that junction
         self._lane_offsets = self.frame.to_frenet(plan.path.position(plan.path.s))[:, 1]  # Y of the lane path
 
     def __call__(self, t: float, seen: Estimate, car: BicycleState, traffic: tuple[VehicleBox, ...],
@@ -157,8 +160,9 @@ class Decider:
         clock = time.perf_counter()
         pc = self.config.planner
         (s_est, y_est), = self.frame.to_frenet(np.array([seen.box[:2]]))
-        at_junction = self._near_junction(s_est, pc.junction_hold) or \
-            (self.planner is not None and self._must_rejoin(s_est, y_est))
+        if self.planner is not None:
+            self.held_to = max(self.held_to, self._rejoin_before(s_est, y_est))
+        at_junction = self._near_junction(s_est, pc.junction_hold) or s_est - self.half <= self.held_to
         holding = self.planner is None or t < pc.start_hold or at_junction or \
             len(self.frame.section(s_est).lane_centres) < 2  # one lane: no lateral choice, as the MDP never saw
         replan = not holding and (t >= self.next_plan or self.path is self.lanes.path)
@@ -192,14 +196,17 @@ class Decider:
     def _near_junction(self, s: float, hold: float) -> bool:
         return any(s0 - hold <= s + self.half and s - self.half <= s1 for s0, s1 in self.junctions)
 
-    def _must_rejoin(self, s: float, y: float) -> bool:
-        """Whether the car is on the edge before a junction in a lane that does not lead
-        through it, and near enough that its move to one that does must begin soon."""
-        for edge, leading in self.entries:
+    def _rejoin_before(self, s: float, y: float) -> float:
+        """[m] the end of the junction ahead, if the car is on the edge before it in a lane
+        that does not lead through it and near enough that its move to one that does must
+        begin soon; else -inf."""
+        for edge, end, leading in self.entries:
             if edge.s0 <= s < edge.s1:
                 lane = int(np.argmin([abs(c - y) for c in edge.lane_centres]))
-                return lane not in leading and s + self.half >= edge.s1 - 5.0 - change_length(edge) - REJOIN
-        return False
+                if lane not in leading and s + self.half >= edge.s1 - 5.0 - change_length(edge) - REJOIN:
+                    return end
+                break
+        return -math.inf
 
     def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following) -> float:
         """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own)

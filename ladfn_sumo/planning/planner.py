@@ -65,7 +65,8 @@ class PlannerConfig(BaseModel):
     # outpacing unfiltered vans from rest costs it metres (docs/closed-loop.md). 0: plan from the start
     start_hold: float = Field(4.0, ge=0.0)
     # [m] before a junction, and through it, LADFN follows the route's lane as Vanilla Stanley does: no lane
-    # change there (its plans take 20-25 m), and the lane is one that leads on (docs/closed-loop.md, Junctions)
+    # change there (its plans take 20-25 m), and the lane is one that leads on: from a lane that does not, it is
+    # handed back earlier, its move a change it yields for (loop.stages.REJOIN; docs/closed-loop.md, Junctions)
     junction_hold: float = Field(30.0, ge=0.0)
 
 

@@ -129,6 +129,4 @@ def test_a_quick_map_end_to_end_then_resume_runs_nothing(tmp_path):
     assert "| rules | 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0, second.stderr[-2000:]
-    assert "6 runs, 6 already done, 0 to run" in second.stdout
-    other = subprocess.run(command[:-2] + ["--out", str(out), "--seed", "3"], capture_output=True, text=True)
-    assert other.returncode == 2 and "holds a map of family seed 0" in other.stderr and "Traceback" not in other.stderr
+    assert "6 runs, 6 already done, 0 to run" in second.stdout  # another seed is refused: test_a_map_folder_refuses...

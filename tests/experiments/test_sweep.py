@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import re
 import subprocess
 import sys
@@ -135,13 +134,7 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
         for name in files:  # the same bytes as the local backend's, wall times aside
             if name.name != "timing.json":
                 assert (out / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name
-        stamps = {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
-        env = {**os.environ, "RAY_ADDRESS": cluster.address}
-        second = subprocess.run([sys.executable, tool, "--quick", "--scenes", str(scene), "--odometry", "loam",
-                                 "--out", str(out), "--backend", "ray"], capture_output=True, text=True, cwd=driver,
-                                env=env)
-        assert second.returncode == 0 and "2 runs, 2 already done, 0 to run" in second.stdout, second.stderr[-2000:]
-        assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
+        # resuming is the driver's, before any backend (test_quick_sweep_end_to_end_then_resume_does_nothing)
     finally:
         cluster.shutdown()
         ray.shutdown()
