@@ -21,7 +21,7 @@ from shapely.geometry import Polygon
 from ladfn_sumo.control.vehicle import BicycleState
 from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import boxes_overlap
-from ladfn_sumo.loop.route import StopLine
+from ladfn_sumo.loop.route import EXIT, StopLine
 from ladfn_sumo.simulation.network import RouteFrame
 from ladfn_sumo.world.parts import StaticFootprints
 
@@ -48,7 +48,9 @@ class Judge:
         self.stops = tuple(stops)
         self.min_gap = math.inf  # [m] over the run so far
         self.signals = {"red_met": 0, "red_stopped": 0, "red_run": 0, "junction_standstill_ticks": 0,
-                        "turn_lateral_accel_max": 0.0}  # [m/s^2] the largest |speed x yaw rate| in a junction
+                        "turn_lateral_accel_max": 0.0}  # [m/s^2] the largest |speed x yaw rate| in a turn
+        # the turns: each junction the route crosses and the EXIT metres after it, where the car straightens
+        self._turns = [(s.s0, s.s1 + EXIT) for s in frame.sections if s.junction]
         self._met: set[int] = set()
         self._stopped: set[int] = set()
         self._front = -math.inf  # [m] the front's arc length a tick ago
@@ -83,8 +85,8 @@ class Judge:
 
     def _junctions(self, t: float, along: float, car: BicycleState, signals: dict[str, str]) -> None:
         """What the route's junctions asked of the car and got: its signals (below) and how
-        hard it turned in them."""
-        if self._last is not None and self.frame.section(along).junction:
+        hard it turned in them (and in the ``EXIT`` metres after each)."""
+        if self._last is not None and any(s0 <= along <= s1 for s0, s1 in self._turns):
             rate = math.remainder(car.yaw - self._last[1], 2 * math.pi) / max(t - self._last[0], 1e-9)
             self.signals["turn_lateral_accel_max"] = round(max(self.signals["turn_lateral_accel_max"],
                                                                abs(car.speed * rate)), 3)

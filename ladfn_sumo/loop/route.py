@@ -31,6 +31,12 @@ from ladfn_sumo.simulation.network import Connection, RoadSection, RouteFrame
 CURVE_ACCEL = 2.0  # [m/s^2] the lateral acceleration the profile plans a bend with ...
 LATERAL_LIMIT = 3.0  # [m/s^2] ... below this bound (0.3 g), the margin left for the tracking's transients
 BRAKE = 1.5  # [m/s^2] the braking rate the speed profile and the stops plan with (the speed controller lags)
+# [m] through a junction and this far after it the turn goes on: the speed waits for the car to straighten and
+# the steering is bounded by LATERAL_LIMIT (loop.stages). Out of a tight turn the path ahead is straight, but a car
+# still turning at 30-50 deg/s that speeds up runs wide and Stanley's correction left the road (the junction
+# benchmark, oracle: 2 of 30 routes); with the speed cap alone its swing back still reached 4 m/s^2
+# (docs/closed-loop.md)
+EXIT = 20.0
 CHANGE = 40.0  # [m] the longest lane change to a lane that leads on, before a junction
 STEP = 2.0  # [m] between the lane path's points on an edge
 SPAN = 3.0  # [m] either side of a point, over which the path's curvature is measured

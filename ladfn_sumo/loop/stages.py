@@ -23,7 +23,8 @@ from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
-from ladfn_sumo.loop.route import CURVE_ACCEL, LanePlan, change_length, signal_says_stop, stop_speed
+from ladfn_sumo.loop.route import (CURVE_ACCEL, EXIT, LATERAL_LIMIT, LanePlan, change_length, signal_says_stop,
+                                   stop_speed)
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -37,10 +38,6 @@ STOP_MARGIN = 1.0  # [m] the front stops this far before a stop line
 MIN_GAP = 2.5  # [m] kept to the vehicle ahead at a standstill (SUMO's default minGap)
 LAG = 1.0  # [s] the speed controller's time constant (1 / speed.gain): the bends ahead it must slow for
 SAME_WAY = math.cos(math.radians(45.0))  # a vehicle within 45 deg of the ego's heading goes its way
-# [m] through a junction and this far after it the speed also waits for the car to straighten: out of a tight
-# turn the path ahead is straight, but a car still turning at 30-50 deg/s that speeds up runs wide and Stanley's
-# correction leaves the road (the junction benchmark, oracle: 2 of 30 routes, docs/closed-loop.md)
-EXIT = 20.0
 # [m] LADFN in a lane that does not lead through the junction ahead hands back to the route's lanes this far
 # before its move to one that does begins: room to wait there for a gap, as a planned change does (the junction
 # benchmark: handed back 30 m before the junction, its move did not yield and met a van, 2 of 30 routes)
@@ -118,6 +115,7 @@ class Estimator:
 class Command:
     path: ArcSpline  # what Stanley tracks, world frame
     speed: float  # [m/s] the target speed this tick
+    lateral_limit: float = math.inf  # [m/s^2] the steering's bound: |speed^2 tan(steer) / wheelbase| at most
 
 
 class Decider:
@@ -181,6 +179,8 @@ class Decider:
             speed = self.cruise if at_junction else self._traffic_speed(car, traffic)  # at a junction: the caps
         speed = self._capped(speed, s_est, car, around, signals or {}, holding)
         lap(self.timing, "planner", clock)
+        if any(s0 - self.half <= s_est <= s1 + EXIT for s0, s1 in self.junctions):  # a turn: the steering bounded
+            return Command(self.path, speed, LATERAL_LIMIT)
         return Command(self.path, speed)
 
     def _around(self, seen: Estimate, car: BicycleState, traffic) -> list[tuple[VehicleBox, float, float]]:
@@ -285,7 +285,9 @@ class Decider:
 
 class Actuator:
     """Stanley on the estimated pose (its forward-only target restarts on a new path), the
-    speed controller on the car's own speed, the bicycle with the steering rate limit."""
+    speed controller on the car's own speed, the bicycle with the steering rate limit; in a
+    turn (``Command.lateral_limit``) the wheels' angle no more than the lateral acceleration
+    allows at this speed, as the tyres' grip and a driver's comfort bound it."""
 
     def __init__(self, config: RunConfig, dt: float, timing: dict) -> None:
         self.stanley = StanleyController(config.stanley)
@@ -301,6 +303,10 @@ class Actuator:
         self._path = command.path
         steer = self.stanley.steer(*seen.box, car.speed, command.path)
         accel = speed_command(self.speed, car.speed, command.speed)
+        if command.lateral_limit < math.inf:  # the bicycle's |speed x yaw rate| <= speed^2 tan(steer) / wheelbase
+            fastest = max(car.speed, car.speed + accel * self.dt, 1.0)  # [m/s] this step's fastest
+            bound = math.atan(command.lateral_limit * self.car.wheelbase / fastest ** 2)
+            steer = min(max(steer, -bound), bound)
         car = bicycle_step(car, steer, accel, self.dt, self.car.wheelbase, self.car.max_steer_rate)
         lap(self.timing, "control", clock)
         return car

@@ -123,7 +123,8 @@ def test_out_of_a_tight_right_turn_the_car_straightens_before_it_speeds_up(tmp_p
     """Route 7 of the benchmark's seed 0 (the 4 x 4 grid, C3D3 D3D2 D2C2, a right turn from
     the right lane): accelerating while still turning at 30-50 deg/s, Vanilla Stanley ran
     wide and its correction left the road 93 m in; the speed now waits for the car's own
-    bend through the junction and just after it (stages.EXIT)."""
+    bend through the junction and just after it (route.EXIT), and there the steering is bounded
+    by the lateral acceleration: the swing back out of the turn reached 4 m/s^2 without it."""
     from ladfn_sumo.experiments import junctions
 
     nets = junctions.networks(tmp_path / "networks", ROOT)
@@ -135,10 +136,11 @@ def test_out_of_a_tight_right_turn_the_car_straightens_before_it_speeds_up(tmp_p
     m = json.loads((out / "metrics.json").read_text())
     assert m["end_reason"] == "goal" and m["turn_lateral_accel_max"] <= LATERAL_LIMIT
     trace = np.genfromtxt(out / "trace.csv", delimiter=",", names=True)
-    # out of the junction (s 85-100 m) the swing back still reaches 4 m/s^2 — not yet within the bound (the issue's
-    # note) — but at under 6 m/s: before, the car was at 7 m/s there and left the road
+    # out of the junction (s 85-100 m) the swing back, from the trace's own speed and yaw rate: at under 6 m/s (before
+    # the speed cap the car was at 7 m/s there and left the road) and within the bound (before the steering's: 4 m/s^2)
     swing = (trace["s_m"] > 85.0) & (trace["s_m"] < 100.0)
     assert np.max(trace["speed_ms"][swing]) < 6.0
+    assert np.max(np.abs(trace["speed_ms"] * np.radians(trace["yaw_rate_deg_s"]))[swing]) <= LATERAL_LIMIT
 
 
 def test_ladfn_hands_back_before_a_junction_from_its_own_lane_and_waits_there_for_a_gap(tmp_path):
@@ -189,3 +191,25 @@ def test_ladfn_hands_back_before_a_junction_from_its_own_lane_and_waits_there_fo
     assert free.speed > 7.0
     _, held, _ = decide((0.0,))  # a van beside it in the left lane
     assert held.speed <= stop_speed(change.begin - front - 1.0) + 1e-6 < 7.0
+
+
+def test_in_a_turn_the_wheels_turn_no_further_than_the_lateral_limit_allows_at_the_speed():
+    # a path bending at 10 m radius, the car on it at 8 m/s: Stanley asks for more than the limit allows; within a turn the angle is
+    # bounded so that v^2 tan(steer) / wheelbase stays within the limit — checked on the bicycle's own yaw rate
+    from ladfn_sumo.config import load_config
+    from ladfn_sumo.control.spline import ArcSpline
+    from ladfn_sumo.control.vehicle import BicycleState
+    from ladfn_sumo.loop.stages import Actuator, Command, Estimate
+    from ladfn_sumo.simulation.vehicles import VehicleBox
+
+    config = load_config(None, {"stanley": {"max_steer_rate": 100.0}})  # the wheels reach the command in a step
+    bend = np.radians(np.linspace(0.0, 90.0, 40))
+    path = ArcSpline(np.column_stack([10.0 * np.sin(bend), 10.0 - 10.0 * np.cos(bend)]))
+    car = BicycleState(0.0, 0.0, 0.0, 8.0)
+    seen = Estimate.at_rest(VehicleBox("ego", 0.0, 0.0, 0.0, 4.5, 1.9, 1.5, 8.0))
+    free = Actuator(config, 0.1, {"control": 0.0})(Command(path, 8.0), seen, car)
+    held = Actuator(config, 0.1, {"control": 0.0})(Command(path, 8.0, LATERAL_LIMIT), seen, car)
+    wheelbase = config.stanley.wheelbase
+    assert free.speed ** 2 * np.tan(free.steer) / wheelbase > 1.1 * LATERAL_LIMIT  # unbounded: beyond it
+    assert held.speed ** 2 * np.tan(held.steer) / wheelbase == pytest.approx(LATERAL_LIMIT, rel=1e-6)
+    assert abs(held.speed * np.radians(np.degrees(held.yaw - car.yaw)) / 0.1) <= LATERAL_LIMIT
