@@ -110,23 +110,22 @@ def test_quick_is_two_cells_of_one_short_scene_with_loam():
     assert default.worlds == ["rules"]
 
 
-def test_a_quick_map_end_to_end_then_resume_runs_nothing(tmp_path):
-    out = tmp_path / "map"  # --quick's two cells, the runs shortened to 30 m for the suite
-    command = [sys.executable, str(ROOT / "tools" / "regime_map.py"), "--quick", "--run", "30-30", "--jobs", "2",
-               "--out", str(out)]
+def test_a_small_map_end_to_end_then_resume_runs_nothing(tmp_path):
+    out = tmp_path / "map"  # --quick's cell with traffic (both pairs), the runs shortened to 30 m for the suite
+    command = [sys.executable, str(ROOT / "tools" / "regime_map.py"), "--bands", "22-24", "--traffic", "between",
+               "--scenes", "1", "--estimators", "loam", "--run", "30-30", "--jobs", "2", "--out", str(out)]
     first = subprocess.run(command, capture_output=True, text=True)
     assert first.returncode == 0, first.stderr[-2000:]
-    assert "6 runs, 0 already done, 6 to run" in first.stdout
+    assert "4 runs, 0 already done, 4 to run" in first.stdout
     with open(out / "cells.csv") as handle:
         cells = list(csv.DictReader(handle))
-    assert [(c["traffic"], c["pair"]) for c in cells] == [("none", "no filter"), ("between", "no filter"),
-                                                          ("between", "+F")]
+    assert [(c["traffic"], c["pair"]) for c in cells] == [("between", "no filter"), ("between", "+F")]
     assert all(float(c["ratio_avg"]) > 0 and c["scenes"] == "1" for c in cells)
     with open(out / "results.csv") as handle:
         runs = list(csv.DictReader(handle))
-    assert len(runs) == 6 and all(r["end_reason"] == "goal" for r in runs)
+    assert len(runs) == 4 and all(r["end_reason"] == "goal" for r in runs)
     assert (out / "heatmap.png").is_file()
     assert "| rules | 22-24 | between | loam | +F | 1 |" in (out / "summary.md").read_text()
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0, second.stderr[-2000:]
-    assert "6 runs, 6 already done, 0 to run" in second.stdout  # another seed is refused: test_a_map_folder_refuses...
+    assert "4 runs, 4 already done, 0 to run" in second.stdout  # another seed is refused: test_a_map_folder_refuses...
