@@ -66,7 +66,7 @@ def held_signals():
     """Ctrl-C and SIGTERM held back until the block ends (then delivered): around what must not
     be cut half-way — a folder's commit, and the imports of torch and open3d, whose
     initialisation, cut by the signal, leaves the interpreter unable to exit with its status
-    (1, or death by SIGINT, after the one-line message: 6 of 54 SIGTERMs 8 s into a run
+    (1, or death by SIGINT, after the one-line message: 4 of 58 SIGTERMs 8 s into a run
     under load, the run's CLI)."""
     global _holding
     held = {signal.SIGINT, signal.SIGTERM}
