@@ -92,6 +92,7 @@ class LanePlan:
         keep = np.r_[True, np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-3]  # as ArcSpline keeps them
         self.path = ArcSpline(points[keep])
         self.along = along[keep]  # [m] frame arc length of each of the path's points
+        self.offsets = frame.to_frenet(self.path.position(self.path.s))[:, 1]  # [m] Y of each of its knots
         self._limits: np.ndarray | None = None
 
     def rejoined(self, s: float, y: float) -> LanePlan:

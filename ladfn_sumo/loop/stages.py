@@ -151,7 +151,6 @@ class Decider:
                                                    for c in sec.connections})
                         for k, sec in enumerate(sections) if sec.junction and k > 0]
         self.held_to = -math.inf  # [m] once handed back early, LADFN follows the lanes through that junction
-        self._lane_offsets = self.frame.to_frenet(plan.path.position(plan.path.s))[:, 1]  # Y of the lane path
 
     def __call__(self, t: float, seen: Estimate, car: BicycleState, traffic: tuple[VehicleBox, ...],
                  signals: dict[str, str] | None = None) -> Command:
@@ -174,14 +173,12 @@ class Decider:
         else:
             if self.path is not self.lanes.path:  # LADFN hands back: the route's lanes from the lane it is in
                 self.lanes = self.lanes.rejoined(s_est, float(y_est))
-                self._lane_offsets = self.frame.to_frenet(self.lanes.path.position(self.lanes.path.s))[:, 1]
             self.path = self.lanes.path
             speed = self.cruise if at_junction else self._traffic_speed(car, traffic)  # at a junction: the caps
-        speed = self._capped(speed, s_est, car, around, signals or {}, holding)
+        turning = any(s0 - self.half <= s_est <= s1 + EXIT for s0, s1 in self.junctions)  # a junction and its exit
+        speed = self._capped(speed, s_est, car, around, signals or {}, holding, turning)
         lap(self.timing, "planner", clock)
-        if any(s0 - self.half <= s_est <= s1 + EXIT for s0, s1 in self.junctions):  # a turn: the steering bounded
-            return Command(self.path, speed, LATERAL_LIMIT)
-        return Command(self.path, speed)
+        return Command(self.path, speed, LATERAL_LIMIT if turning else math.inf)  # in a turn the steering bounded
 
     def _around(self, seen: Estimate, car: BicycleState, traffic) -> list[tuple[VehicleBox, float, float]]:
         """Each vehicle with its (X, Y) on the route frame as the sensor sees it: relative to
@@ -208,12 +205,13 @@ class Decider:
                 break
         return -math.inf
 
-    def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following) -> float:
+    def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following: bool,
+                turning: bool) -> float:
         """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own)
         and the next stop line at red allow, nor (when following the lane) the vehicle ahead
         in it and a vehicle beside it in the lane a lane change moves to."""
         speed = min(speed, self.lanes.speed_at(s, 2.0 * car.speed * LAG))
-        if any(s0 - self.half <= s <= s1 + EXIT for s0, s1 in self.junctions):  # the car's own bend, at the limit
+        if turning:  # the car's own bend, at the limit
             curvature = abs(math.tan(car.steer)) / self.config.stanley.wheelbase
             speed = min(speed, math.sqrt(CURVE_ACCEL / max(curvature, 1e-9)))
         front = s + self.half
@@ -251,7 +249,7 @@ class Decider:
         best = math.inf
         for v, sv, yv in around:
             gap = sv - 0.5 * v.length - (s + self.half) - MIN_GAP
-            lane = float(np.interp(sv, self.lanes.along, self._lane_offsets))
+            lane = float(np.interp(sv, self.lanes.along, self.lanes.offsets))
             if -MIN_GAP < gap < 60.0 and abs(yv - lane) < 0.5 * (v.width + 1.9) + 0.2:
                 tau = 1.0  # [s] Krauss's reaction time; 4.5 m/s^2 its braking
                 best = min(best, v.speed + (gap - v.speed * tau) / ((car.speed + v.speed) / 9.0 + tau))
