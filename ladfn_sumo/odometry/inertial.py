@@ -91,6 +91,13 @@ class Inertial:
         """This sweep's rotation (LIDAR frame) as a rotation vector [rad]."""
         return Rotation.from_matrix(self.sweep).as_rotvec()
 
+    def acceleration(self, previous: np.ndarray) -> np.ndarray:
+        """[m/s^2] this sweep's mean acceleration in the odometry frame: its specific force
+        turned by the orientation at its end (``previous``, the last sweep's end pose, turned
+        by the gyro), less the specific force at standstill (gravity, and the accelerometer's
+        bias with it)."""
+        return previous[:3, :3] @ self.sweep @ self._force - self.up
+
     def with_tilt(self, pose: np.ndarray) -> np.ndarray:
         """``pose`` with the attitude's roll and pitch and its own yaw (z-y-x angles)."""
         out = pose.copy()

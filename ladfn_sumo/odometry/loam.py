@@ -94,6 +94,13 @@ class LoamSettings(BaseModel):
     imu: Literal["off", "gyro", "full"] = "full"
     bias_gain: float = Field(0.02, ge=0.0, le=1.0)  # a sweep's share of the LIDAR's word on the gyro's bias
     tilt_window: float = Field(2.0, gt=0.5)  # [s] "full": specific force and velocity averaged over this
+    # LOAM's degeneracy test (Zhang, Kaess & Singh, ICRA 2016): a direction of the pose that the sweep's rows
+    # pin less than this many fully weighted rows square-on to it would (an eigenvalue of J^T W J, a rotation
+    # counted as the movement it gives a feature FEATURE_RANGE away) keeps the guess; with "full" the guess's
+    # translation there gains what the accelerometer adds (dead reckoning, as LIDAR-inertial odometries
+    # predict). 0: off, the default — no floor both holds the OSM sample's empty stretches and leaves the five
+    # scenes' figures (10 changes scene 3's start; docs/odometry.md). Rigid alignment only (deskew rounds or off)
+    degenerate_floor: float = Field(0.0, ge=0.0)
 
     @field_validator("imu", mode="before")
     @classmethod
@@ -112,7 +119,7 @@ class LoamOdometry:
         self.maps = {name: VoxelMap(s.map_voxel, s.geometry_radius, s.geometry_neighbours, name == "edges",
                                     shape[name], s.geometry_every, ground=name == "ground") for name in LAYERS}
         self.sweeps = 0
-        self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0}  # over the run (tools/bench_loop.py)
+        self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0, "degenerate": 0}  # over the run (bench_loop)
         self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu != "off" else None
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
@@ -164,17 +171,37 @@ class LoamOdometry:
         if self._tilt_held():
             guess = self.inertial.with_tilt(guess)  # roll and pitch: the IMU's attitude
         wide = [s.kernel_start / 2**i for i in range(8) if s.kernel_start / 2**i > s.kernel] + [s.kernel]
-        begin, end, inliers = self._align_from(clouds, previous, guess, wide if self.sweeps < 3 else [s.kernel])
+        begin, end, inliers, degenerate = self._align_from(clouds, previous, guess,
+                                                           wide if self.sweeps < 3 else [s.kernel])
         if inliers < s.retry_inliers and self.sweeps >= 3:
             self.counts["retries"] += 1
-            begin, end, _ = self._align_from(clouds, previous, guess, wide)
+            begin, end, _, degenerate = self._align_from(clouds, previous, guess, wide)
+        if degenerate.any():
+            self.counts["degenerate"] += 1
+            if self._tilt_held() and self.inertial.duration > 0.0:
+                end = self._dead_reckoned(end, guess, previous, degenerate, len(self.motions))
         return begin, end
+
+    def _dead_reckoned(self, end, guess, previous, degenerate, window):
+        """``end`` moved, along the directions the rows did not pin (``degenerate``, a
+        projector on (rotation, translation) about the sensor), to the IMU's prediction:
+        the gyro's rotation (the guess's) and the translation the accelerometer adds to the
+        constant-velocity guess — the mean velocity of the last ``window`` sweeps, (window +
+        1) / 2 sweeps before this one's middle: a T^2 (window + 1) / 2."""
+        duration = self.inertial.duration
+        predicted = guess[:3, 3] + self.inertial.acceleration(previous) * duration**2 * (window + 1) / 2
+        turn = Rotation.from_matrix(guess[:3, :3] @ end[:3, :3].T).as_rotvec()
+        change = degenerate @ np.r_[turn, predicted - end[:3, 3]]
+        out = end.copy()
+        out[:3, :3] = Rotation.from_rotvec(change[:3]).as_matrix() @ end[:3, :3]
+        out[:3, 3] = end[:3, 3] + change[3:]
+        return out
 
     def _align_from(self, clouds, previous, guess, kernels):
         """Align from ``guess`` with each kernel in turn; the fraction of rows within the
         last kernel at the last pairing comes with the poses."""
         s = self.settings
-        begin, end, inliers = previous, guess, 1.0
+        begin, end, inliers, degenerate = previous, guess, 1.0, np.zeros((6, 6))
         group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
         if self._tilt_held():  # the IMU holds roll and pitch: the rows move yaw and translation (ground: z)
             group = {name: TILT_HELD[g] for name, g in group.items()}
@@ -197,13 +224,14 @@ class LoamOdometry:
                     src, foot, normal, tau, groups, ids = self._pairs(clouds, motion, end, max(s.max_correspondence, kernel),
                                                                       group, ids if attempt == 0 else None)
                     inliers = float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel)) if len(src) else 0.0
-                    new_begin, new_end = solve_pairs(src, foot, normal, tau, groups, begin, end, previous,
-                                                     s.loss == "tukey", kernel, s.steps, s.converged, stiffness)
+                    new_begin, new_end, degenerate = solve_pairs(
+                        src, foot, normal, tau, groups, begin, end, previous, s.loss == "tukey", kernel, s.steps,
+                        s.converged, stiffness, 0.0 if continuous else s.degenerate_floor, FEATURE_RANGE)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
                     if _moves(twist(change)) < s.repair:
                         break  # the pose barely moved: the pairs would not change
-        return begin, end, inliers
+        return begin, end, inliers, degenerate
 
     def _tilt_held(self) -> bool:
         return self._gyro is not None and self.inertial.holds_tilt

@@ -106,7 +106,7 @@ def _weight(r, k, tukey):
 
 
 @njit(cache=True)
-def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness):
+def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness, floor, lever):
     """One robust Gauss-Newton step, zeros when singular: 12 unknowns, the rotation and
     translation (about ``centre``) of the sweep's first and of its last pose. A feature
     fired at fraction tau of the sweep sits on the interpolation between them, so it moves
@@ -114,7 +114,14 @@ def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffnes
     ICRA 2022). A prior, ``stiffness`` (rotation, translation) per row, holds the first
     pose near the last sweep's end, from which it is ``begin_error`` away. With a negative
     ``stiffness`` the first pose is held and the deskewed sweep moves with the last pose
-    as a rigid cloud (``tau`` unused). A degree of freedom that no row may move stays put."""
+    as a rigid cloud (``tau`` unused). A degree of freedom that no row may move stays put.
+
+    Also returns, for the rigid case, the projector onto the step's degenerate directions
+    (LOAM's degeneracy test, Zhang, Kaess & Singh, ICRA 2016): the eigenvectors of the
+    normal matrix, over the degrees of freedom the rows move, whose eigenvalue is below
+    ``floor`` (a rotation counted at ``lever``: ``_degenerate``), along which the step is
+    taken out so the pose keeps its guess there; and each translation no row moves.
+    ``floor`` 0: no test (zeros)."""
     free = stiffness[0] >= 0.0
     hbb, hbe, hee = np.zeros((6, 6)), np.zeros((6, 6)), np.zeros((6, 6))
     gb, ge = np.zeros(6), np.zeros(6)
@@ -148,21 +155,34 @@ def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffnes
                 hee[a, c] += we * t * product
                 hbe[a, c] += wb * t * product
                 hbb[a, c] += wb * (1.0 - t) * product
+    degenerate = np.zeros((6, 6))
     if rows < 10:
-        return np.zeros(12)
+        if floor > 0.0 and not free:
+            for a in range(3, 6):
+                degenerate[a, a] = 1.0
+        return np.zeros(12), degenerate
     for a in range(6):
         for c in range(a):
             hee[a, c], hbb[a, c] = hee[c, a], hbb[c, a]
         for c in range(a):
             hbe[a, c] = hbe[c, a]
     if not free:
+        moved = np.zeros(6, dtype=np.bool_)
         for a in range(6):
-            if hee[a, a] == 0.0:
+            moved[a] = hee[a, a] != 0.0
+            if not moved[a]:
                 hee[a, a] = 1.0
         step = np.zeros(12)
         if np.linalg.matrix_rank(hee) == 6:
             step[6:] = -np.linalg.solve(hee, ge)
-        return step
+        if floor > 0.0:
+            degenerate = _degenerate(hee, moved, floor, lever)
+            if degenerate.any():
+                step[6:] -= degenerate @ step[6:]
+            for a in range(3, 6):
+                if not moved[a]:
+                    degenerate[a, a] = 1.0
+        return step, degenerate
     h, g = np.zeros((12, 12)), np.zeros(12)
     h[:6, :6], h[:6, 6:], h[6:, :6], h[6:, 6:] = hbb, hbe, hbe.T, hee
     g[:6], g[6:] = gb, ge
@@ -174,8 +194,33 @@ def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffnes
         if h[a, a] == 0.0:
             h[a, a] = 1.0
     if np.linalg.matrix_rank(h) < 12:
-        return np.zeros(12)
-    return -np.linalg.solve(h, g)
+        return np.zeros(12), degenerate
+    return -np.linalg.solve(h, g), degenerate
+
+
+@njit(cache=True)
+def _degenerate(h, moved, floor, lever):
+    """The projector onto the eigenvectors of ``h`` over the ``moved`` degrees of freedom
+    with an eigenvalue below ``floor`` (zeros: none). A rotation counts as the movement it
+    gives a point ``lever`` metres away, so that an eigenvalue is, in every direction, about
+    how many fully weighted rows square-on to it pin it."""
+    index = np.flatnonzero(moved)
+    scale = np.ones(len(index))
+    for i in range(len(index)):
+        if index[i] < 3:
+            scale[i] = 1.0 / lever
+    sub = np.empty((len(index), len(index)))
+    for i in range(len(index)):
+        for j in range(len(index)):
+            sub[i, j] = h[index[i], index[j]] * scale[i] * scale[j]
+    values, vectors = np.linalg.eigh(sub)
+    out = np.zeros((6, 6))  # S E E^T S^-1: the step in the scaled coordinates, projected, scaled back
+    for e in range(len(index)):
+        if values[e] < floor:
+            for i in range(len(index)):
+                for j in range(len(index)):
+                    out[index[i], index[j]] += scale[i] * vectors[i, e] * vectors[j, e] / scale[j]
+    return out
 
 
 @njit(cache=True, inline="always")
@@ -202,16 +247,20 @@ def _about(rot, shift, centre, pose):
 
 
 @njit(cache=True)
-def solve_pairs(src, foot, normal, tau, group, begin, end, previous, tukey, k, steps, converged, stiffness):
+def solve_pairs(src, foot, normal, tau, group, begin, end, previous, tukey, k, steps, converged, stiffness, floor=0.0,
+                lever=20.0):
     """Gauss-Newton on fixed pairs for the sweep's first and last poses, ``begin`` and
     ``end`` (4x4), from which the features in ``src`` were placed: up to ``steps`` robust
     steps, until one is below ``converged`` [m, rad]; each moves every feature as the
     interpolation between the two poses does. ``previous``: the last sweep's end, which
-    the first pose is held near. Returns the new first and last poses."""
+    the first pose is held near. Returns the new first and last poses and the last
+    step's degenerate projector (``_step``: ``floor`` and ``lever``)."""
     points = src.copy()
     centre = end[:3, 3].copy()
+    degenerate = np.zeros((6, 6))
     for _ in range(steps):
-        d = _step(points, foot, normal, tau, group, centre, tukey, k, _twist_between(previous, begin, centre), stiffness)
+        begin_error = _twist_between(previous, begin, centre)
+        d, degenerate = _step(points, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness, floor, lever)
         for i in range(len(points)):  # p <- c + R(w_i) (p - c) + v_i, (w_i, v_i) interpolated
             t = tau[i] if stiffness[0] >= 0.0 else 1.0
             u = 1.0 - t
@@ -221,7 +270,7 @@ def solve_pairs(src, foot, normal, tau, group, begin, end, previous, tukey, k, s
         end = _about(rotation(d[6:9]), d[9:12], centre, end)
         if np.abs(d).max() < converged:
             break
-    return begin, end
+    return begin, end, degenerate
 
 
 @njit(cache=True)

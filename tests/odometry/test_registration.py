@@ -184,3 +184,31 @@ def test_with_the_gyro_a_sharp_turns_onset_costs_no_heading():
              (("off", lidar_only), ("gyro", gyro), ("full", full))}
     assert error["gyro"] < 0.05 and error["full"] < 0.05, error
     assert error["gyro"] < error["off"], error
+
+
+def _corridor_rows(shift: np.ndarray):
+    """Point-to-plane rows of a corridor — two walls along x (normal y) and the ground
+    (normal z), hundreds of rows each — and one row facing x: the features lie ``shift``
+    off their planes."""
+    rng = np.random.default_rng(5)
+    walls = np.c_[rng.uniform(-20, 20, 400), np.repeat([5.0, -5.0], 200), rng.uniform(0, 5, 400)]
+    ground = np.c_[rng.uniform(-20, 20, 300), rng.uniform(-5, 5, 300), np.zeros(300)]
+    foot = np.r_[walls, ground, [[10.0, 0.0, 1.0]]]
+    normal = np.r_[np.tile([0.0, 1.0, 0.0], (400, 1)), np.tile([0.0, 0.0, 1.0], (300, 1)), [[1.0, 0.0, 0.0]]]
+    return foot + shift, foot, normal, np.ones(len(foot)), np.zeros(len(foot), dtype=np.int64)
+
+
+def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
+    from ladfn_sumo.odometry.registration import solve_pairs
+
+    shift = np.array([0.2, 0.1, 0.05])
+    src, foot, normal, tau, group = _corridor_rows(shift)
+    held = np.full(2, -1.0)  # rigid: the first pose held
+    args = (src, foot, normal, tau, group, np.eye(4), np.eye(4), np.eye(4), False, 1.0, 20, 1e-10, held)
+    _, free, none = solve_pairs(*args)  # no floor: the one row facing x is enough to move x
+    np.testing.assert_allclose(free[:3, 3], -shift, atol=1e-6)
+    assert not none.any()
+    _, kept, degenerate = solve_pairs(*args, 2.0, 20.0)  # x pinned by one row's worth: below a floor of 2
+    assert abs(kept[0, 3]) < 1e-3  # x stays at the guess ...
+    np.testing.assert_allclose(kept[1:3, 3], -shift[1:], atol=1e-3)  # ... the rest is solved as before
+    assert degenerate[3, 3] == pytest.approx(1.0, abs=0.01) and np.trace(degenerate) == pytest.approx(1.0)
