@@ -7,6 +7,7 @@ traceback (``fail``); Ctrl-C or SIGTERM ends them with one line and status 130
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 from contextlib import contextmanager
@@ -15,6 +16,7 @@ from typing import NoReturn
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for Ctrl-C
+EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a writer whose reader went away
 
 
 class LadfnError(Exception):
@@ -41,6 +43,14 @@ def fail(message: str) -> NoReturn:
     """One line on stderr, exit status 2: the convention for bad input across the CLI and tools."""
     print(f"error: {message}", file=sys.stderr)
     sys.exit(EXIT_BAD_INPUT)
+
+
+def broken_pipe() -> NoReturn:
+    """The reader of our output went away (``| head -1``): end as SIGPIPE ends a Unix tool,
+    silently with status 141, stdout pointed at /dev/null so that the exit's flush raises
+    nothing more. What was written before stays; what was being written unwinds as for Ctrl-C."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    sys.exit(EXIT_BROKEN_PIPE)
 
 
 def interruptible() -> None:

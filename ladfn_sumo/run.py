@@ -39,8 +39,8 @@ import argparse
 import time
 from pathlib import Path
 
-from ladfn_sumo.errors import (LadfnError, caused_by_interrupt, check_numbers, fail, held_signals, interrupted,
-                               interruptible)
+from ladfn_sumo.errors import (LadfnError, broken_pipe, caused_by_interrupt, check_numbers, fail, held_signals,
+                               interrupted, interruptible)
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -145,6 +145,8 @@ def main(argv: list[str] | None = None) -> None:
         run(args)
     except LadfnError as err:
         fail(str(err))
+    except BrokenPipeError:  # python -m ladfn_sumo.run ... | head -1
+        broken_pipe()
     except BaseException as err:
         if not caused_by_interrupt(err):
             raise

@@ -187,6 +187,18 @@ def test_an_interrupted_run_exits_130_in_one_line_and_leaves_the_earlier_result(
     assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
 
 
+def test_a_reader_that_goes_away_ends_the_run_quietly_as_sigpipe_would(short_scene, tmp_path):
+    out = tmp_path / "kept"
+    out.mkdir()
+    (out / "metrics.json").write_text('{"earlier": true}')
+    run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(short_scene), "--out", str(out), "--overwrite",
+                            "--record", str(tmp_path / "rec")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    run.stdout.close()  # `| head -0`: the first line it prints (the recording's size) finds no reader
+    stderr = run.communicate(timeout=120)[1].decode()
+    assert run.returncode == 141 and stderr == "", stderr
+    assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+
+
 def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("lidar:\n  rnage: 50\n")
