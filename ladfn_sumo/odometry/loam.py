@@ -24,7 +24,8 @@ Per sweep:
    pairs. Ground rows move only z, roll and pitch (``ground_vertical``).
    With the car's IMU (``imu``, ``inertial.py``) the guess's and the deskew's rotation
    come from the integrated gyro instead, and with ``full`` roll and pitch are also held
-   to gravity.
+   to gravity. With ``degenerate_floor`` (LOAM's degeneracy test; off by default), the
+   directions the rows hardly pin keep the prediction (``_held``, ``_predicted``).
 4. The deskewed features, placed with the new pose, join their maps where these have no
    point yet (``voxel_map.py``). A map point's plane normal or line direction is fitted
    when a feature is first paired with it and refitted once it is ``geometry_every``
@@ -96,10 +97,10 @@ class LoamSettings(BaseModel):
     tilt_window: float = Field(2.0, gt=0.5)  # [s] "full": specific force and velocity averaged over this
     # LOAM's degeneracy test (Zhang, Kaess & Singh, ICRA 2016): a direction of the pose that the sweep's rows
     # pin less than this many fully weighted rows square-on to it would (an eigenvalue of J^T W J, a rotation
-    # counted as the movement it gives a feature FEATURE_RANGE away) keeps the guess; with "full" the guess's
-    # translation there gains what the accelerometer adds (dead reckoning, as LIDAR-inertial odometries
-    # predict). 0: off, the default — no floor both holds the OSM sample's empty stretches and leaves the five
-    # scenes' figures (10 changes scene 3's start; docs/odometry.md). Rigid alignment only (deskew rounds or off)
+    # counted as the movement it gives a feature FEATURE_RANGE away) keeps the prediction: the guess's rotation
+    # (with an IMU, the gyro's) and, with "full", the position dead-reckoned with the accelerometer, as
+    # LIDAR-inertial odometries predict. 0: off, the default — every floor that holds the OSM sample's empty stretches (30 does, on three
+    # routes of four) moves published figures (docs/odometry.md). Rigid alignment only (deskew rounds or off)
     degenerate_floor: float = Field(0.0, ge=0.0)
 
     @field_validator("imu", mode="before")
@@ -122,6 +123,8 @@ class LoamOdometry:
         self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0, "degenerate": 0}  # over the run (bench_loop)
         self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu != "off" else None
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
+        self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
+        self._pinned = True  # the last registration pinned the translation (degenerate_floor)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
 
@@ -153,6 +156,8 @@ class LoamOdometry:
             if self._gyro is not None:
                 self.inertial.registered(float(imu.time[-1]), previous, self.pose)
             self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
+        if self.sweeps == 0 or len(self.motions):
+            self._track_velocity(previous)
         motion = self._deskew(twist(invert(begin) @ self.pose)) if s.deskew != "off" else np.zeros(6)
         for name, layer in self.maps.items():
             layer.add(clouds[name].placed(motion, self.pose))
@@ -176,26 +181,52 @@ class LoamOdometry:
         if inliers < s.retry_inliers and self.sweeps >= 3:
             self.counts["retries"] += 1
             begin, end, _, degenerate = self._align_from(clouds, previous, guess, wide)
+        self._pinned = not degenerate[3:, 3:].any()
         if degenerate.any():
             self.counts["degenerate"] += 1
-            if self._tilt_held() and self.inertial.duration > 0.0:
-                end = self._dead_reckoned(end, guess, previous, degenerate, len(self.motions))
+            end = self._held(end, guess[:3, :3], self._predicted(previous, guess), degenerate)
         return begin, end
 
-    def _dead_reckoned(self, end, guess, previous, degenerate, window):
-        """``end`` moved, along the directions the rows did not pin (``degenerate``, a
-        projector on (rotation, translation) about the sensor), to the IMU's prediction:
-        the gyro's rotation (the guess's) and the translation the accelerometer adds to the
-        constant-velocity guess — the mean velocity of the last ``window`` sweeps, (window +
-        1) / 2 sweeps before this one's middle: a T^2 (window + 1) / 2."""
+    def _predicted(self, previous: np.ndarray, guess: np.ndarray) -> np.ndarray:
+        """The sweep's end position as the IMU predicts it (``full``, its velocity known):
+        the last end moved by the velocity there and this sweep's acceleration; else the
+        constant-velocity guess's."""
+        if self.velocity is None or not self._tilt_held() or self.inertial.duration <= 0.0:
+            return guess[:3, 3]
         duration = self.inertial.duration
-        predicted = guess[:3, 3] + self.inertial.acceleration(previous) * duration**2 * (window + 1) / 2
-        turn = Rotation.from_matrix(guess[:3, :3] @ end[:3, :3].T).as_rotvec()
-        change = degenerate @ np.r_[turn, predicted - end[:3, 3]]
+        return previous[:3, 3] + self.velocity * duration + 0.5 * self.inertial.acceleration(previous) * duration**2
+
+    @staticmethod
+    def _held(end: np.ndarray, rotation: np.ndarray, position: np.ndarray, degenerate: np.ndarray) -> np.ndarray:
+        """``end`` moved, along the directions the rows did not pin (``degenerate``, a
+        projector on (rotation, translation) about the sensor), to ``rotation`` (the
+        guess's: the gyro's) and ``position`` (the prediction)."""
+        turn = Rotation.from_matrix(rotation @ end[:3, :3].T).as_rotvec()
+        change = degenerate @ np.r_[turn, position - end[:3, 3]]
         out = end.copy()
         out[:3, :3] = Rotation.from_rotvec(change[:3]).as_matrix() @ end[:3, :3]
         out[:3, 3] = end[:3, 3] + change[3:]
         return out
+
+    def _track_velocity(self, previous: np.ndarray) -> None:
+        """The sensor's velocity at this sweep's end (odometry frame), for the prediction in
+        directions no row pins (``degenerate_floor`` > 0, ``full``): from rest, the first
+        sweep's acceleration; then, where the registration pinned the translation, the mean
+        velocity of the last sweeps (as the guess takes it) brought to the end with this
+        sweep's acceleration, and where it did not, the last velocity and the acceleration."""
+        if self.settings.degenerate_floor <= 0.0 or not self._tilt_held():
+            return
+        duration = self.inertial.duration
+        acceleration = self.inertial.acceleration(previous) if duration > 0.0 else np.zeros(3)
+        if self.velocity is None:
+            self.velocity = acceleration * duration  # the car stood still before this sweep (the pre-roll)
+        elif not self._pinned:
+            self.velocity = self.velocity + acceleration * duration
+        elif duration > 0.0:
+            mean = np.mean([m[:3] for m in self.motions], axis=0) / duration
+            self.velocity = self.pose[:3, :3] @ mean + acceleration * duration * len(self.motions) / 2
+        else:
+            self.velocity = np.zeros(3)
 
     def _align_from(self, clouds, previous, guess, kernels):
         """Align from ``guess`` with each kernel in turn; the fraction of rows within the

@@ -212,3 +212,42 @@ def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
     assert abs(kept[0, 3]) < 1e-3  # x stays at the guess ...
     np.testing.assert_allclose(kept[1:3, 3], -shift[1:], atol=1e-3)  # ... the rest is solved as before
     assert degenerate[3, 3] == pytest.approx(1.0, abs=0.01) and np.trace(degenerate) == pytest.approx(1.0)
+
+
+def _accelerating_in_an_open_field(floor: float) -> tuple[float, float]:
+    """Ground and nothing else — the OSM sample's empty stretches — at rest for half a second,
+    then 2 m/s^2 straight ahead for 1.5 s, the IMU reading it exactly: the true and the
+    estimated distance driven."""
+    from ladfn_sumo.sensor.imu import GRAVITY, ImuSamples
+
+    builder = SceneBuilder()
+    builder.add(trimesh.creation.box(extents=(200.0, 200.0, 0.2), transform=_at(0, 0, -0.1)), Label.GROUND)
+    lidar = Lidar(LidarConfig(), World(builder.scene(Layout(Polygon(), Polygon()))), np.random.default_rng(0))
+    odometry = LoamOdometry(LoamSettings(imu="full", degenerate_floor=floor), lidar.config)
+    dt, accel_x, pose, start = 0.1, 2.0, planar_pose(0.0, 0.0, 0.0, z=1.8), 0.5
+    estimate = np.eye(4)
+    for k in range(20):
+        tau = dt * np.arange(1, 21) / 20
+        time = k * dt + tau
+        moving = np.maximum(time - start, 0.0)
+        end = planar_pose(0.5 * accel_x * moving[-1] ** 2, 0.0, 0.0, z=1.8)
+        scan = lidar.scan(pose, end)
+        accel = np.column_stack([np.where(time > start, accel_x, 0.0), np.zeros(20), np.full(20, GRAVITY)])
+        gyro, rest = np.zeros((20, 3)), time <= start
+        if k == 0:  # the pre-roll at standstill
+            time, gyro, accel, rest = np.r_[time - 1.0, time], np.vstack([gyro, gyro]), np.vstack([accel, accel]), \
+                np.r_[np.ones(20, bool), rest]
+        estimate = odometry.register(scan.points, scan.time, scan.ring, imu=ImuSamples(time, gyro, accel, rest, np.eye(4)))
+        pose = end
+    return float(pose[0, 3]), float(estimate[0, 3])
+
+
+def test_where_no_row_pins_the_translation_the_accelerometer_carries_it():
+    """Only the ground in range: no row moves x. Without the degeneracy test the estimate
+    stands still while the car drives 2.25 m; with it, the IMU's dead reckoning follows the
+    truth to centimetres."""
+    truth, stood = _accelerating_in_an_open_field(0.0)
+    _, carried = _accelerating_in_an_open_field(10.0)
+    assert truth == pytest.approx(2.25)
+    assert abs(stood) < 0.05
+    assert carried == pytest.approx(truth, abs=0.05)
