@@ -97,7 +97,8 @@ class Estimator:
         return Estimate(box, pose, self.truth, world_sensor, scan, y_c)
 
     def work(self) -> dict[str, int]:
-        """The estimator's counted work so far (loam: deskew rounds, pairings, retries; others: none)."""
+        """The estimator's counted work so far (loam: deskew rounds, pairings, retries,
+        degenerate sweeps; others: none)."""
         return dict(getattr(self.odometry, "counts", {}))
 
     def _centroid(self, edges: np.ndarray, box, frame: RouteFrame) -> float:

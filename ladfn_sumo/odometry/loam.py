@@ -99,8 +99,9 @@ class LoamSettings(BaseModel):
     # pin less than this many fully weighted rows square-on to it would (an eigenvalue of J^T W J, a rotation
     # counted as the movement it gives a feature FEATURE_RANGE away) keeps the prediction: the guess's rotation
     # (with an IMU, the gyro's) and, with "full", the position dead-reckoned with the accelerometer, as
-    # LIDAR-inertial odometries predict. 0: off, the default — every floor that holds the OSM sample's empty stretches (30 does, on three
-    # routes of four) moves published figures (docs/odometry.md). Rigid alignment only (deskew rounds or off)
+    # LIDAR-inertial odometries predict. 0: off, the default — every floor that holds the OSM sample's empty
+    # stretches (30 does, on three routes of four) moves published figures (docs/odometry.md). Rigid alignment
+    # only (deskew rounds or off)
     degenerate_floor: float = Field(0.0, ge=0.0)
 
     @field_validator("imu", mode="before")
