@@ -125,7 +125,6 @@ class LoamOdometry:
         self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu != "off" else None
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
         self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
-        self._pinned = True  # the last registration pinned the translation (degenerate_floor)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
 
@@ -153,12 +152,13 @@ class LoamOdometry:
         }
         previous, begin = self.pose, self.pose
         if self.sweeps > 0 and sum(len(layer) for layer in self.maps.values()) >= 10:
-            begin, self.pose = self._align(clouds, previous)
+            begin, self.pose, pinned = self._align(clouds, previous)
             if self._gyro is not None:
                 self.inertial.registered(float(imu.time[-1]), previous, self.pose)
             self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
-        if self.sweeps == 0 or len(self.motions):
-            self._track_velocity(previous)
+            self._track_velocity(previous, pinned)
+        elif self.sweeps == 0:
+            self._track_velocity(previous, True)
         motion = self._deskew(twist(invert(begin) @ self.pose)) if s.deskew != "off" else np.zeros(6)
         for name, layer in self.maps.items():
             layer.add(clouds[name].placed(motion, self.pose))
@@ -166,11 +166,12 @@ class LoamOdometry:
         self.sweeps += 1
         return self.pose.copy()
 
-    def _align(self, clouds: dict[str, "Cloud"], previous: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _align(self, clouds: dict[str, "Cloud"], previous: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
         """The registration of step 3: the sweep's first and last poses, from the last
         sweep's end and the constant-velocity guess. While the map is young, and again
         when fewer than ``retry_inliers`` of the rows end within the kernel (a manoeuvre
-        the guess did not foresee), the kernel starts wide and halves down to ``kernel``."""
+        the guess did not foresee), the kernel starts wide and halves down to ``kernel``.
+        Also whether the rows pinned the translation (``degenerate_floor``)."""
         s = self.settings
         motion = np.mean(self.motions, axis=0) if self.motions else np.zeros(6)
         guess = previous @ untwist(self._deskew(motion))  # constant velocity; the gyro's rotation when there is one
@@ -182,11 +183,10 @@ class LoamOdometry:
         if inliers < s.retry_inliers and self.sweeps >= 3:
             self.counts["retries"] += 1
             begin, end, _, degenerate = self._align_from(clouds, previous, guess, wide)
-        self._pinned = not degenerate[3:, 3:].any()
         if degenerate.any():
             self.counts["degenerate"] += 1
             end = self._held(end, guess[:3, :3], self._predicted(previous, guess), degenerate)
-        return begin, end
+        return begin, end, not degenerate[3:, 3:].any()
 
     def _predicted(self, previous: np.ndarray, guess: np.ndarray) -> np.ndarray:
         """The sweep's end position as the IMU predicts it (``full``, its velocity known):
@@ -209,19 +209,20 @@ class LoamOdometry:
         out[:3, 3] = end[:3, 3] + change[3:]
         return out
 
-    def _track_velocity(self, previous: np.ndarray) -> None:
+    def _track_velocity(self, previous: np.ndarray, pinned: bool) -> None:
         """The sensor's velocity at this sweep's end (odometry frame), for the prediction in
         directions no row pins (``degenerate_floor`` > 0, ``full``): from rest, the first
         sweep's acceleration; then, where the registration pinned the translation, the mean
         velocity of the last sweeps (as the guess takes it) brought to the end with this
-        sweep's acceleration, and where it did not, the last velocity and the acceleration."""
+        sweep's acceleration, and where it did not (``pinned`` false), the last velocity and
+        the acceleration."""
         if self.settings.degenerate_floor <= 0.0 or not self._tilt_held():
             return
         duration = self.inertial.duration
         acceleration = self.inertial.acceleration(previous) if duration > 0.0 else np.zeros(3)
         if self.velocity is None:
             self.velocity = acceleration * duration  # the car stood still before this sweep (the pre-roll)
-        elif not self._pinned:
+        elif not pinned:
             self.velocity = self.velocity + acceleration * duration
         elif duration > 0.0:
             mean = np.mean([m[:3] for m in self.motions], axis=0) / duration

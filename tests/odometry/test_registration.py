@@ -141,6 +141,18 @@ def test_a_neighbourhood_wider_than_four_map_voxels_is_refused():
         VoxelMap(0.25, 1.5, 20, lines=False, dominance=0.05, max_age=5)
 
 
+def _with_preroll(samples, first: bool):
+    """The first sweep's samples come after a second at standstill (the pre-roll): its first
+    tick's readings, a second earlier, at rest."""
+    from ladfn_sumo.sensor.imu import ImuSamples
+
+    if not first:
+        return samples
+    n = len(samples.time)
+    before = ImuSamples(samples.time[:n] - 1.0, samples.gyro[:n], samples.accel[:n], np.ones(n, bool), samples.extrinsic)
+    return ImuSamples.join([before, samples])
+
+
 def _turning_drive(imu_mode: str, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """Rolling-shutter sweeps of the yard: 5 at rest, then 5 m/s with a yaw rate stepping to
     0.6 rad/s (a sharp turn's onset, which a constant-velocity guess lags by a sweep), and
@@ -163,10 +175,7 @@ def _turning_drive(imu_mode: str, seed: int = 0) -> tuple[np.ndarray, np.ndarray
         gyro = np.column_stack([np.zeros(20), np.zeros(20), np.full(20, rate)]) + rng.normal(0.0, noise, (20, 3))
         accel = np.column_stack([np.zeros(20), np.full(20, speed * rate), np.full(20, GRAVITY)])
         time, rest = k * dt + tau, np.full(20, speed == 0.0)
-        if k == 0:  # the pre-roll at standstill
-            time, gyro, accel, rest = np.r_[time - 1.0, time], np.vstack([gyro, gyro]), np.vstack([accel, accel]), \
-                np.r_[rest, rest]
-        samples = ImuSamples(time, gyro, accel, rest, np.eye(4))
+        samples = _with_preroll(ImuSamples(time, gyro, accel, rest, np.eye(4)), k == 0)
         estimate.append(odometry.register(scan.points, scan.time, scan.ring, imu=samples))
         truth.append(np.linalg.inv(planar_pose(-12.0, -6.0, 0.2, z=1.8)) @ end)
         pose = end
@@ -233,11 +242,8 @@ def _accelerating_in_an_open_field(floor: float) -> tuple[float, float]:
         end = planar_pose(0.5 * accel_x * moving[-1] ** 2, 0.0, 0.0, z=1.8)
         scan = lidar.scan(pose, end)
         accel = np.column_stack([np.where(time > start, accel_x, 0.0), np.zeros(20), np.full(20, GRAVITY)])
-        gyro, rest = np.zeros((20, 3)), time <= start
-        if k == 0:  # the pre-roll at standstill
-            time, gyro, accel, rest = np.r_[time - 1.0, time], np.vstack([gyro, gyro]), np.vstack([accel, accel]), \
-                np.r_[np.ones(20, bool), rest]
-        estimate = odometry.register(scan.points, scan.time, scan.ring, imu=ImuSamples(time, gyro, accel, rest, np.eye(4)))
+        samples = _with_preroll(ImuSamples(time, np.zeros((20, 3)), accel, time <= start, np.eye(4)), k == 0)
+        estimate = odometry.register(scan.points, scan.time, scan.ring, imu=samples)
         pose = end
     return float(pose[0, 3]), float(estimate[0, 3])
 
