@@ -59,15 +59,15 @@ def _truth(t: np.ndarray, amplitude: float, lever: np.ndarray, accel: float | No
 def _drive(seconds: float, amplitude: float, lever: tuple[float, float, float], tilt_error: float = 0.0,
            windows: list | None = None, accel: float | None = None, lag: float = 0.0):
     """1 s at rest (the pre-roll), then ``seconds`` along x to 8 m/s (at once, or at ``accel``).
-    Each sweep the registration returns the true yaw and the position ``lag`` seconds before
-    (a speed that lags its changes) with the attitude's roll and pitch; ``tilt_error`` [rad] is put into the attitude's pitch after the first sweep. The
-    attitude's roll and pitch errors per sweep [deg] and the gyro bias at the end [rad/s];
-    ``windows`` collects each gravity window's implied up less the reference up [m/s^2]."""
+    Each sweep the registration returns the true yaw, the position ``lag`` seconds before (a
+    speed that lags its changes) and the attitude's roll and pitch; ``tilt_error`` [rad] is put
+    into the attitude's pitch after the first sweep. The attitude's roll and pitch errors per
+    sweep [deg] and the gyro bias at the end [rad/s]; ``windows`` collects each gravity
+    window's implied up less the reference up [m/s^2]."""
     inertial = Inertial("full", 0.02, 2.0)
     extrinsic = np.eye(4)
     extrinsic[:3, 3] = lever
     errors, previous = [], np.eye(4)
-    start = None
     for k in range(int(round(seconds / DT)) + 1):
         first = k == 0
         t = (np.arange(-PER_SWEEP * 10 if first else 0, PER_SWEEP) + 1) * DT / PER_SWEEP + (k - 1) * DT
@@ -82,7 +82,8 @@ def _drive(seconds: float, amplitude: float, lever: tuple[float, float, float], 
             continue
         true_pose = np.linalg.inv(start) @ truth
         pose = inertial.with_tilt(true_pose)  # the rows move yaw and translation only
-        pose[:3, 3] = (np.linalg.inv(start) @ np.r_[_truth(t[-1:] - lag, 0.0, np.zeros(3), accel)[1][0], 1.0])[:3]
+        late = _truth(t[-1:] - lag, amplitude, np.array(lever), accel)[1][0]  # the LIDAR's position lag s ago
+        pose[:3, 3] = (np.linalg.inv(start) @ np.r_[late, 1.0])[:3]
         inertial.registered(float(t[-1]), previous, pose)
         if windows is not None and len(inertial._history) > 20:
             windows.append(inertial._window()[0] - inertial.up)
@@ -106,9 +107,9 @@ def test_the_gravity_filters_corrections_are_not_taken_for_a_gyro_bias():
 def test_the_gravity_window_takes_the_imus_own_velocity_at_its_lever_arm():
     """The body sways up to 2 deg in roll and pitch on its springs and the IMU sits 1.3 m
     below the LIDAR: with the true poses every gravity window's implied up is the reference
-    to 5 mm/s^2 and the attitude stays within 0.07 deg. (The IMU's point moves by up to
-    0.2 m/s more than the LIDAR's; with the LIDAR's velocity the windows were 6-7 cm/s^2
-    off and the roll 0.19 deg.)"""
+    to 1 cm/s^2 (5 mm/s^2 measured) and the attitude stays within 0.08 deg. (The IMU's point
+    moves by up to 0.2 m/s more than the LIDAR's; with the LIDAR's velocity the windows were
+    6-7 cm/s^2 off and the roll 0.19 deg.)"""
     windows: list = []
     errors, _ = _drive(8.0, np.radians(1.0), (0.3, 0.2, -1.3), windows=windows)
     residual = np.abs(np.array(windows)[:, :2]).max()
