@@ -24,6 +24,8 @@ TOOLS = ROOT / "tools"
     ([TOOLS / "eval_planner.py", "--closed-loop", "--count", "0"], "--count 0: give 1 or more"),
     ([TOOLS / "train_planner.py", "--envs", "0"], "--envs 0: give 1 or more"),
     ([TOOLS / "junction_benchmark.py", "--routes", "0"], "--routes 0: give 1 or more"),
+    ([TOOLS / "regime_map.py", "--config", "missing.yaml"], "missing.yaml: config file not found"),
+    ([TOOLS / "reproduce_paper.py", "--config", "missing.yaml"], "missing.yaml: config file not found"),
     ([TOOLS / "preview_world.py", SCENE, "--lidar-range", "-5"], "--lidar-range -5: give more than 0"),
     ([TOOLS / "make_scenario.py", "x.net.xml", "--speed", "0", "--out", "x.sumocfg"], "--speed 0: give more than 0"),
     ([TOOLS / "bench_loop.py", "--seed", "-2"], "--seed -2: give 0 or more"),

@@ -25,7 +25,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import fail, interruptible  # noqa: E402
+from ladfn_sumo.errors import LadfnError, fail, interruptible  # noqa: E402
 from ladfn_sumo.experiments import backends, junctions, sweep  # noqa: E402
 from ladfn_sumo.loop.route import LATERAL_LIMIT  # noqa: E402
 from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
@@ -39,6 +39,10 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--odometry", nargs="+", default=["oracle", "loam+full"], choices=list(ESTIMATORS))
     parser.add_argument("--jobs", type=int, default=2, help="worker processes, one SUMO each")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "junctions")
+    parser.add_argument("--config", type=Path, default=None, metavar="FILE",
+                        help="a run configuration (YAML, as for python -m ladfn_sumo.run --config) under every "
+                             "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
+                             "top; the folder keeps it (settings.yaml) and refuses other settings later")
     parser.add_argument("--quick", action="store_true", help="3 routes, oracle, Vanilla Stanley and LADFN")
     args = parser.parse_args(argv)
     if args.quick:
@@ -48,19 +52,27 @@ def parse(argv=None) -> argparse.Namespace:
             fail(f"{flag} {value}: give {least} or more")
     if args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out}: is a file; give a folder")
+    try:
+        args.settings = sweep.read_settings(args.config)
+    except LadfnError as err:
+        fail(str(err))
     return args
 
 
 def main(argv=None) -> None:
     interruptible()
     args = parse(argv)
+    try:
+        sweep.claim_settings(args.out, args.settings)
+    except LadfnError as err:
+        fail(str(err))
     args.out.mkdir(parents=True, exist_ok=True)
     nets = junctions.networks(args.out / "networks", ROOT)
     specs = {spec.name: spec for spec in (junctions.draw(args.seed, k, nets) for k in range(args.routes))}
     scenarios = {name: junctions.write(spec, nets, args.out / "routes") for name, spec in specs.items()}
     share = 1
-    all_jobs = [sweep.Job(str(cfg), name, label, 45.0, 0, odometry, share) for name, cfg in scenarios.items()
-                for odometry in args.odometry for label in args.methods]
+    all_jobs = [sweep.Job(str(cfg), name, label, 45.0, 0, odometry, share, settings=args.settings)
+                for name, cfg in scenarios.items() for odometry in args.odometry for label in args.methods]
     todo = [job for job in all_jobs if not sweep.done(job, args.out / "runs")]
     print(f"{len(specs)} routes, {len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done")
     start = time.perf_counter()

@@ -75,6 +75,10 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--backend", choices=["local", "ray"], default="local")
     parser.add_argument("--address", default=None, help="ray: the cluster to join (default: $RAY_ADDRESS, else local)")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "regime")
+    parser.add_argument("--config", type=Path, default=None, metavar="FILE",
+                        help="a run configuration (YAML, as for python -m ladfn_sumo.run --config) under every "
+                             "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
+                             "top; the folder keeps it (settings.yaml) and refuses other settings later")
     parser.add_argument("--quick", action="store_true",
                         help="one band (22-24 m), no traffic and a van between, one scene of 60 m (or --run), loam")
     args = parser.parse_args(argv)
@@ -89,6 +93,10 @@ def parse(argv=None) -> argparse.Namespace:
         fail(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
+    try:
+        args.settings = sweep.read_settings(args.config)
+    except LadfnError as err:
+        fail(str(err))
     return args
 
 
@@ -102,10 +110,11 @@ def main(argv=None) -> None:
     all_jobs = []
     try:
         regime.claim(args.out, args.seed, args.run)
+        sweep.claim_settings(args.out, args.settings)
         tool = netconvert()
         for cell in cells:
             scenes = regime.write_cell(cell, args.seed, args.scenes, args.out / "scenes" / cell.name, tool)
-            all_jobs += regime.jobs(cell, scenes, args.estimators, share)
+            all_jobs += regime.jobs(cell, scenes, args.estimators, share, args.settings)
         sweep.check_jobs(all_jobs)
     except LadfnError as err:
         fail(str(err))

@@ -58,6 +58,10 @@ def parse(argv=None) -> argparse.Namespace:
                              "started on this machine)")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "paper")
     parser.add_argument("--quick", action="store_true", help="a small subset, for a smoke check")
+    parser.add_argument("--config", type=Path, default=None, metavar="FILE",
+                        help="a run configuration (YAML, as for python -m ladfn_sumo.run --config) under every "
+                             "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
+                             "top; the folder keeps it (settings.yaml) and refuses other settings later")
     parser.add_argument("--record", type=Path, default=None, metavar="DIR",
                         help="also record every run's sweeps, IMU and truth (docs/recordings.md) into DIR/<run folder>; "
                              "about 0.9 GB a simulated minute, the estimate is printed first (local backend only)")
@@ -82,6 +86,10 @@ def parse(argv=None) -> argparse.Namespace:
             check_record_root(args.record)  # the runs' recordings go under it; earlier ones may be there
         except LadfnError as err:
             fail(str(err))
+    try:
+        args.settings = sweep.read_settings(args.config)
+    except LadfnError as err:
+        fail(str(err))
     return args
 
 
@@ -124,9 +132,10 @@ def main(argv=None) -> None:
     args = parse(argv)
     share = max(1, (os.cpu_count() or 1) // args.jobs) if args.backend == "local" else 1
     all_jobs = sweep.jobs(args.scenes, args.methods, args.ranges, args.seeds, args.odometry, share,
-                          str(args.record.resolve()) if args.record else "")
+                          str(args.record.resolve()) if args.record else "", args.settings)
     try:
         sweep.check_jobs(all_jobs)  # once, before anything runs: not a failure a run
+        sweep.claim_settings(args.out, args.settings)
     except LadfnError as err:
         fail(str(err))
     todo = [job for job in all_jobs if not sweep.done(job, args.out)]

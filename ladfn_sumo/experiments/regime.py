@@ -101,9 +101,10 @@ def write_cell(cell: Cell, seed: int, count: int, folder: Path, netconvert: str)
     return out
 
 
-def jobs(cell: Cell, scenes: dict[str, Path], estimators, threads: int = 0) -> list[sweep.Job]:
-    """The cell's runs: each scene x estimator x the cell's methods, 45 m, seed 0."""
-    return [sweep.Job(str(cfg), name, label, 45.0, 0, estimator, threads) for name, cfg in scenes.items()
+def jobs(cell: Cell, scenes: dict[str, Path], estimators, threads: int = 0, settings: str = "") -> list[sweep.Job]:
+    """The cell's runs: each scene x estimator x the cell's methods, 45 m, seed 0 (on ``settings``)."""
+    return [sweep.Job(str(cfg), name, label, 45.0, 0, estimator, threads, settings=settings)
+            for name, cfg in scenes.items()
             for estimator in estimators for label in cell.methods]
 
 

@@ -49,6 +49,7 @@ class Job:
     odometry: str  # an estimator of odometry.base.ESTIMATORS: loam (the paper's), loam+gyro, loam+full, kiss
     threads: int = 0  # the worker's share of the cores for casting and pairing (0: all)
     record: str = ""  # a folder: the run's recording (--record) goes to record/<folder>; "": none
+    settings: str = ""  # a run configuration's YAML under the job's own settings (``--config``); "": the defaults
 
     @property
     def folder(self) -> str:
@@ -57,20 +58,71 @@ class Job:
         return f"{self.scene}/{estimator}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
 
 
-def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0, record: str = "") -> list[Job]:
-    return [Job(str(s), s.stem, label, float(r), seed, odo, threads, record)
+def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0, record: str = "",
+         settings: str = "") -> list[Job]:
+    return [Job(str(s), s.stem, label, float(r), seed, odo, threads, record, settings)
             for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
 
 
+def read_settings(path: Path | None) -> str:
+    """A ``--config`` file as the sweep's ``settings``: checked whole as a run configuration (a
+    ConfigError naming the file), then written back canonically, so the same settings are the
+    same text whatever the file's comments and order. None: the defaults, ""."""
+    if path is None:
+        return ""
+    import yaml
+
+    from ladfn_sumo.config import load_config
+
+    load_config(path)
+    return yaml.safe_dump(yaml.safe_load(Path(path).read_text()) or {}, sort_keys=True)
+
+
+def claim_settings(out: Path, settings: str, flag: str = "--config") -> None:
+    """``out``'s runs are named by scene, method, estimator, range and seed only, so a folder
+    holds the runs of one set of settings: a ``--config`` is written there first
+    (``settings.yaml``) and another, or the defaults, is refused later (a LadfnError); a
+    folder of runs made with the defaults takes no ``--config``."""
+    from ladfn_sumo.errors import LadfnError
+    from ladfn_sumo.experiments.outputs import write_atomic
+
+    path = Path(out) / "settings.yaml"
+    if path.is_file():
+        if path.read_text() != settings:
+            given = f"{flag} given now" if settings else "the defaults"
+            raise LadfnError(f"--out {out}: its runs were made with the settings in {path.name}, not {given}; "
+                             "give another --out")
+        return
+    if not settings:
+        return
+    if Path(out).is_dir() and next(Path(out).rglob("metrics.json"), None) is not None:
+        raise LadfnError(f"--out {out}: holds runs made with the default settings; give another --out for {flag}")
+    write_atomic(path, settings)
+
+
 def job_config(job: Job):
-    """The run's configuration (a ConfigError for settings out of range)."""
+    """The run's configuration: its method, filter, seed, range, estimator and threads on top
+    of the sweep's ``settings`` (a ConfigError for settings out of range)."""
     from ladfn_sumo.config import load_config
     from ladfn_sumo.odometry.base import estimator_settings
 
     method, filtered = METHODS[job.label]
-    return load_config(None, {"run": {"method": method, "filter": filtered, "seed": job.seed},
-                              "lidar": {"range": job.lidar_range}, "casting": {"threads": job.threads},
-                              "odometry": estimator_settings(job.odometry, job.threads)})
+    own = {"run": {"method": method, "filter": filtered, "seed": job.seed}, "lidar": {"range": job.lidar_range},
+           "casting": {"threads": job.threads}, "odometry": estimator_settings(job.odometry, job.threads)}
+    if not job.settings:
+        return load_config(None, own)
+    import yaml
+
+    return load_config(None, _layered(yaml.safe_load(job.settings) or {}, own))
+
+
+def _layered(under: dict, over: dict) -> dict:
+    """``over`` on top of ``under``, nested sections merged key by key (the job's estimator on
+    top of a file's ``odometry.loam`` settings keeps the file's others)."""
+    out = dict(under)
+    for key, value in over.items():
+        out[key] = _layered(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
 
 
 def check_jobs(jobs: list[Job]) -> None:

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, routes, straight_network, write_sumocfg
+from ladfn_sumo.errors import ConfigError, LadfnError
 from ladfn_sumo.experiments import sweep
 from ladfn_sumo.experiments.plots import comparison_figure
 
@@ -192,3 +193,42 @@ def test_paired_ratios_and_their_bootstrap_interval():
     assert ratio == pytest.approx(1.5 ** (1 / 3)) and low < 1.0 < high
     table = sweep.paired_markdown(rows)
     assert "| sceneX | +F | 3 | 2.88x [" in table
+
+
+def test_a_sweeps_settings_lie_under_each_runs_own(tmp_path):
+    """``--config``: the file's settings reach every run, nested sections merged with the job's
+    estimator (the file's loam floor kept beside the job's IMU), the job's method, seed and
+    range on top of the file's."""
+    (tmp_path / "variant.yaml").write_text("# a variant\nplanner: {start_hold: 0.0}\nrun: {method: stanley, seed: 9}\n"
+                                           "odometry: {loam: {degenerate_floor: 30, imu: off}}\n")
+    settings = sweep.read_settings(tmp_path / "variant.yaml")
+    job = sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam+full", settings=settings)
+    config = sweep.job_config(job)
+    assert config.planner.start_hold == 0.0 and config.odometry.loam.degenerate_floor == 30
+    assert config.odometry.loam.imu == "full" and config.run.method == "ladfn" and config.run.filter
+    assert config.run.seed == 2 and config.lidar.range == 50.0
+    default = sweep.job_config(sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam+full"))
+    assert default.planner.start_hold == 4.0 and default.odometry.loam.degenerate_floor == 0
+    assert sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam", settings=settings).folder == \
+        sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam").folder  # the folder keeps the settings, not the name
+    (tmp_path / "bad.yaml").write_text("planner: {start_hold: -1}\n")
+    with pytest.raises(ConfigError, match="bad.yaml: planner.start_hold"):
+        sweep.read_settings(tmp_path / "bad.yaml")
+
+
+def test_a_results_folder_holds_one_set_of_settings(tmp_path):
+    settings = "planner:\n  start_hold: 0.0\n"
+    out = tmp_path / "variant"
+    sweep.claim_settings(out, settings)
+    sweep.claim_settings(out, settings)  # the same again: resumes
+    assert (out / "settings.yaml").read_text() == settings
+    for other in ("planner:\n  start_hold: 1.0\n", ""):
+        with pytest.raises(LadfnError, match="settings.yaml"):
+            sweep.claim_settings(out, other)
+    plain = tmp_path / "plain"
+    (plain / "scene" / "loam").mkdir(parents=True)
+    (plain / "scene" / "loam" / "metrics.json").write_text("{}")
+    sweep.claim_settings(plain, "")  # defaults into a folder of default runs
+    with pytest.raises(LadfnError, match="default settings"):
+        sweep.claim_settings(plain, settings)
+    assert not (plain / "settings.yaml").exists()
