@@ -100,6 +100,25 @@ def parse(argv=None) -> argparse.Namespace:
     return args
 
 
+def report(out: Path, cells: list, estimators, seed: int, scenes: int, run: tuple[float, float]) -> list[dict]:
+    """The map's cells.csv, summary.md and heatmap.png from its results.csv; returns its rows."""
+    rows = sweep.read_csv(out / "results.csv")
+    table = [c for cell in cells for estimator in estimators for c in regime.summarise(cell, rows, estimator)]
+    with open(out / "cells.csv", "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=CELL_COLUMNS)
+        writer.writeheader()
+        writer.writerows(table)
+    (out / "summary.md").write_text(
+        f"Regime map: family seed {seed}, {scenes} scenes a cell, runs of "
+        f"{run[0]:g}-{run[1]:g} m, LIDAR 45 m, seed 0. Ratios Stanley / LADFN on identical input "
+        "(> 1: LADFN drifts less), geometric mean over the cell's scenes with a 95 % bootstrap interval "
+        "(resampling scenes) over the pairs in which both runs reached the goal (a run cut short drifted over a "
+        "shorter road), each method's departures and collisions beside; bold: the interval lies above 1.\n\n"
+        + regime.markdown(table))
+    regime.heatmap(out / "heatmap.png", table)
+    return rows
+
+
 def main(argv=None) -> None:
     from ladfn_sumo.scenes.road import netconvert
 
@@ -128,20 +147,7 @@ def main(argv=None) -> None:
     wall = time.perf_counter() - start
     rows = sweep.collect(all_jobs, args.out / "runs")
     sweep.write_csv(rows, args.out / "results.csv")
-    rows = sweep.read_csv(args.out / "results.csv")
-    table = [c for cell in cells for estimator in args.estimators for c in regime.summarise(cell, rows, estimator)]
-    with open(args.out / "cells.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=CELL_COLUMNS)
-        writer.writeheader()
-        writer.writerows(table)
-    (args.out / "summary.md").write_text(
-        f"Regime map: family seed {args.seed}, {args.scenes} scenes a cell, runs of "
-        f"{args.run[0]:g}-{args.run[1]:g} m, LIDAR 45 m, seed 0. Ratios Stanley / LADFN on identical input "
-        "(> 1: LADFN drifts less), geometric mean over the cell's scenes with a 95 % bootstrap interval "
-        "(resampling scenes) over the pairs in which both runs reached the goal (a run cut short drifted over a "
-        "shorter road), each method's departures and collisions beside; bold: the interval lies above 1.\n\n"
-        + regime.markdown(table))
-    regime.heatmap(args.out / "heatmap.png", table)
+    rows = report(args.out, cells, args.estimators, args.seed, args.scenes, args.run)
     print(f"{len(rows)} runs in {args.out / 'results.csv'}; this invocation took {wall / 60:.1f} min")
     print((args.out / "summary.md").read_text())
     backends.exit_on_failures(failed)
