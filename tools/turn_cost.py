@@ -10,6 +10,7 @@ growing drift, and odometry never takes it back.
     python tools/turn_cost.py results/paper
     python tools/turn_cost.py results/family0 --rate 3
     python tools/turn_cost.py results/regime/runs --group '_(none|beside|between)_'   # by traffic kind
+    python tools/turn_cost.py results/regime_lone/runs --group '_(f[0-9-]+)_' --arrival   # + when LADFN gets there
 
 Prints a table: per scene, estimator and method (and per estimator and method over all
 scenes), the mean over its runs of |yaw error made near turns| and |made elsewhere| [deg],
@@ -19,11 +20,20 @@ across, the same growth per second of each (pooled over the runs: where the car 
 closeness shows here, not in the totals, which depend on how long it spent there), and how
 far it moved sideways in all against how far it ended from where it began (travel close to
 net: one move to a side and a hold; travel well above net: weaving).
+
+With --arrival, a second table pairs each Vanilla Stanley run with LADFN's on the same scene,
+estimator, filter, range and seed and splits both at the moment LADFN is in its final lane
+for good (from then on within SETTLED of where it ends sideways): the xy error each had
+made by then (the start ramp, the start hold, the move) and how fast each grew it after,
+per second — medians over the pairs in which both runs reached the goal (a run whose
+estimate was lost grows metres a second and would be all a mean says): what the closed
+loop gets of closeness once there, and what it paid to get there.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import sys
 from collections import defaultdict
@@ -40,6 +50,7 @@ from ladfn_sumo.metrics import START_S  # noqa: E402
 
 BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near it
 LATERAL, ACROSS = 0.3, 10  # [m/s] moving across the road above this true dY/dt; ticks around it that count
+SETTLED = 0.5  # [m] in its final lane: within this of where the run ends sideways (true Y), to the end
 
 
 class Split(NamedTuple):
@@ -81,6 +92,65 @@ def split(trace: Path, rate: float) -> Split:
                  float(dt[cruising].sum()), travel, net)
 
 
+class Arrival(NamedTuple):
+    """A Stanley / LADFN pair split where LADFN settles in its final lane (after ``START_S``)."""
+
+    settled: float  # [s] from when LADFN stays within SETTLED of its final Y
+    end: float  # [s] LADFN's run's end
+    before_stanley: float  # [m] xy error by then
+    before_ladfn: float
+    grown_stanley: float  # [m] xy error grown from then to the run's end
+    grown_ladfn: float
+    seconds_stanley: float  # [s] from then to the run's end
+    seconds_ladfn: float
+
+
+def _trace(path: Path) -> np.ndarray:
+    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+
+
+def arrival(stanley: Path, ladfn: Path) -> Arrival:
+    s, lad = _trace(stanley), _trace(ladfn)
+    away = np.flatnonzero(np.abs(lad["y_m"] - lad["y_m"][-1]) > SETTLED)
+    settled = max(START_S, float(lad["t"][min(away[-1] + 1, len(lad) - 1)]) if len(away) else 0.0)
+    figures = []
+    for data in (s, lad):
+        k = min(int(np.searchsorted(data["t"], settled - 1e-6)), len(data) - 1)
+        figures.append((float(data["xy_error_m"][k]), float(data["xy_error_m"][-1] - data["xy_error_m"][k]),
+                        float(data["t"][-1] - data["t"][k])))
+    (bs, gs, ss), (bl, gl, sl) = figures
+    return Arrival(settled, float(lad["t"][-1]), bs, bl, gs, gl, ss, sl)
+
+
+def _reached(trace: Path) -> bool:
+    return json.loads((trace.parent / "metrics.json").read_text()).get("end_reason") == "goal"
+
+
+def arrival_table(sweep: Path, traces: list[Path], key) -> None:
+    """The --arrival table: per group, estimator and pair, over the Stanley / LADFN pairs of ``traces``."""
+    pairs = defaultdict(list)
+    for trace in traces:
+        scene, estimator, method = trace.relative_to(sweep).parts[:3]
+        if method.startswith("stanley"):
+            partner = sweep / scene / estimator / method.replace("stanley", "ladfn") / trace.relative_to(
+                sweep / scene / estimator / method)
+            if partner.is_file() and _reached(trace) and _reached(partner):
+                pairs[key(scene), estimator.replace("_", "+"), method.endswith("_f")].append(arrival(trace, partner))
+    print(f"\nFrom LADFN's arrival in its final lane (within {SETTLED:g} m of its final Y to the end, not before "
+          f"{START_S:g} s), each Stanley / LADFN pair on the same input, both at the goal; medians over the pairs\n")
+    print("| scene | estimator | pair | pairs | LADFN there from / run's end [s] | xy error by then, "
+          "Stanley / LADFN [m] | grown per s after, Stanley / LADFN [mm/s] |")
+    print("|---|---|---|---|---|---|---|")
+    for (scene, estimator, filtered), values in sorted(pairs.items()):
+        a = Arrival(*np.median(values, axis=0))
+        rates = [np.median([1000 * g / t for g, t in zip(*v) if t > 0]) for v in (
+            ([x.grown_stanley for x in values], [x.seconds_stanley for x in values]),
+            ([x.grown_ladfn for x in values], [x.seconds_ladfn for x in values]))]
+        print(f"| {scene} | {estimator} | {'+F' if filtered else 'no filter'} | {len(values)} "
+              f"| {a.settled:.1f} / {a.end:.1f} | {a.before_stanley:.3f} / {a.before_ladfn:.3f} "
+              f"| {rates[0]:.2f} / {rates[1]:.2f} |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep", type=Path, help="a sweep's --out folder (its run folders hold trace.csv)")
@@ -88,6 +158,8 @@ def main() -> None:
     parser.add_argument("--group", default=None, metavar="REGEX",
                         help="group the scenes by the regex's first group, e.g. '_(none|beside|between)_' for a "
                              "regime map's traffic kinds (results/regime/runs)")
+    parser.add_argument("--arrival", action="store_true",
+                        help="also the Stanley / LADFN pairs split where LADFN settles in its final lane")
     args = parser.parse_args()
     traces = sorted(args.sweep.glob("*/*/*/r*/s*/trace.csv"))
     if not traces:
@@ -98,12 +170,15 @@ def main() -> None:
         group = re.compile(args.group) if args.group else None
     except re.error as err:
         fail(f"--group {args.group!r}: not a regular expression ({err})")
+
+    def key(scene: str) -> str:
+        found = group.search(scene) if group else None
+        return (found.group(1) if found.groups() else found.group(0)) if found else scene
+
     runs = defaultdict(list)
     for trace in traces:
         scene, estimator, method = trace.relative_to(args.sweep).parts[:3]
-        found = group.search(scene) if group else None
-        scene = (found.group(1) if found.groups() else found.group(0)) if found else scene
-        runs[scene, estimator.replace("_", "+"), method].append(split(trace, args.rate))
+        runs[key(scene), estimator.replace("_", "+"), method].append(split(trace, args.rate))
     print(f"yaw error after {START_S:g} s, split at |yaw rate| > {args.rate:g} deg/s "
           f"(near: {BEFORE / 10:g} s before to {AFTER / 10:g} s after such a tick); xy error [m] grown while "
           f"moving across the road (true |dY/dt| > {LATERAL:g} m/s, +-{ACROSS / 10:g} s: lane changes) and elsewhere; "
@@ -124,6 +199,8 @@ def main() -> None:
         print(f"| {scene} | {estimator} | {method} | {len(values)} | {m.near:.3f} | {m.elsewhere:.3f} "
               f"| {100 * m.near_share:.0f} % | {m.final:.3f} | {m.xy_across:.4f} | {m.xy_elsewhere:.4f} "
               f"| {100 * m.across_share:.0f} % | {rates} | {m.travel:.1f} / {m.net:.1f} |")
+    if args.arrival:
+        arrival_table(args.sweep, traces, key)
 
 
 if __name__ == "__main__":

@@ -88,3 +88,21 @@ def test_group_merges_scenes_by_the_regex_and_a_bad_one_is_refused(tmp_path):
     assert runs == {"none": "2", "beside": "1", "all 2 groups": "3"}
     bad = _run(tmp_path / "map", "--group", "(")
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "--group" in bad.stderr
+
+
+def test_arrival_splits_each_pair_where_ladfn_settles_in_its_final_lane(tmp_path):
+    # LADFN moves 0 -> 3.5 m over ticks 199-239 and is within 0.5 m of 3.5 m from tick 234 (23.5 s) on; by then it has
+    # made 1 mm of xy error a tick (0.234 m), after it 0.5 mm (5 mm/s); Stanley 2 mm a tick throughout (0.468 m, 20 mm/s)
+    k = np.arange(N)
+    y, _ = _lane_change()
+    for scene, ending in (("sceneX", "goal"), ("sceneY", "road departure")):
+        runs = tmp_path / "sweep" / scene / "loam"
+        _trace(runs / "ladfn" / "r45" / "s0" / "trace.csv", np.zeros(N), np.zeros(N), y,
+               0.001 * np.minimum(k, 234) + 0.0005 * np.maximum(k - 234, 0))
+        _trace(runs / "stanley" / "r45" / "s0" / "trace.csv", np.zeros(N), np.zeros(N), np.zeros(N), 0.002 * k)
+        for method in ("ladfn", "stanley"):
+            (runs / method / "r45" / "s0" / "metrics.json").write_text('{"end_reason": "%s"}' % ending)
+    done = _run(tmp_path / "sweep", "--arrival")
+    assert done.returncode == 0, done.stderr
+    rows = [line for line in done.stdout.split("From LADFN's arrival")[1].splitlines() if line.startswith(("| sceneX", "| sceneY"))]
+    assert rows == ["| sceneX | loam | no filter | 1 | 23.5 / 30.0 | 0.468 / 0.234 | 20.00 / 5.00 |"]  # Y departed
