@@ -11,8 +11,9 @@ unfiltered pair only where there is no traffic), 45 m, seed 0, with each estimat
     python tools/regime_map.py --worlds lone --traffic none --bands 18-20 22-24 26-28   # the curve's world
     python tools/regime_map.py --backend ray --address HEAD:6379   # as Ray tasks (pip install ray)
 
-The default grid is 640 runs of 100-150 m: 112 minutes on this 2-core machine (--jobs 2),
-measured (docs/regime.md has its reading; the copy is tools/reference/regime/). The runs are
+The default grid is 640 runs of 100-150 m: 112 minutes on the 2-core machine it was first
+run on, its loam+full half 25.6 minutes on a faster one (--jobs 2; docs/regime.md has its
+reading; the copy is tools/reference/regime/). The runs are
 the sweep's (``experiments.sweep``: a folder a run, finished runs skipped, so an interrupted
 map resumes; Ctrl-C stops it cleanly), the scenes written once into OUT/scenes/ and kept.
 
