@@ -129,3 +129,7 @@ def test_a_small_map_end_to_end_then_resume_runs_nothing(tmp_path):
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0, second.stderr[-2000:]
     assert "4 runs, 4 already done, 0 to run" in second.stdout  # another seed is refused: test_a_map_folder_refuses...
+    (tmp_path / "variant.yaml").write_text("planner: {start_hold: 0}\n")
+    variant = subprocess.run(command + ["--config", str(tmp_path / "variant.yaml")], capture_output=True, text=True)
+    assert variant.returncode == 2 and len(variant.stderr.strip().splitlines()) == 1, variant.stderr[-2000:]
+    assert "holds runs made with the default settings" in variant.stderr and not (out / "settings.yaml").exists()
