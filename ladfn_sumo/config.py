@@ -60,7 +60,7 @@ class RunConfig(BaseModel):
 
 
 def load_config(path: Path | None, overrides: dict | None = None) -> RunConfig:
-    """Defaults, updated by a YAML file, updated by ``overrides`` (nested dicts)."""
+    """Defaults, updated by a YAML file, updated by ``overrides`` (nested dicts, merged key by key)."""
     data: dict = {}
     if path is not None:
         path = Path(path)
@@ -72,8 +72,7 @@ def load_config(path: Path | None, overrides: dict | None = None) -> RunConfig:
             raise ConfigError(f"{path}: not valid YAML ({str(err).splitlines()[0]})") from None
         if not isinstance(data, dict):
             raise ConfigError(f"{path}: expected a mapping of sections (run, lidar, odometry, ...)")
-    for section, values in (overrides or {}).items():
-        data.setdefault(section, {}).update(values)
+    data = layered(data, overrides or {})
     try:
         return RunConfig(**data)
     except ValidationError as err:
@@ -81,6 +80,15 @@ def load_config(path: Path | None, overrides: dict | None = None) -> RunConfig:
         where = ".".join(str(p) for p in first["loc"])
         source = f"{path}: " if path is not None else ""
         raise ConfigError(f"{source}{where}: {first['msg']}") from None
+
+
+def layered(under: dict, over: dict) -> dict:
+    """``over`` on top of ``under``, nested sections merged key by key: ``--odometry loam+full``
+    (``odometry.loam.imu``) on top of a file's ``odometry.loam.degenerate_floor`` keeps the floor."""
+    out = dict(under)
+    for key, value in over.items():
+        out[key] = layered(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
 
 
 def dump_config(config: RunConfig) -> str:

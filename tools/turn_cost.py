@@ -46,6 +46,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from ladfn_sumo.errors import fail  # noqa: E402
+from ladfn_sumo.experiments.sweep import GOAL  # noqa: E402
 from ladfn_sumo.metrics import START_S  # noqa: E402
 
 BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near it
@@ -69,8 +70,12 @@ class Split(NamedTuple):
     net: float  # [m] |where it ended sideways from where it began|
 
 
+def _trace(path: Path) -> np.ndarray:
+    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))  # a one-tick run is one row
+
+
 def split(trace: Path, rate: float) -> Split:
-    data = np.atleast_1d(np.genfromtxt(trace, delimiter=",", names=True))  # a one-tick run is one row
+    data = _trace(trace)
     t, error, yaw_rate = data["t"], data["yaw_error_deg"], data["yaw_rate_deg_s"]
     near, across = np.zeros(len(t), dtype=bool), np.zeros(len(t), dtype=bool)
     for k in np.flatnonzero(np.abs(yaw_rate) > rate):
@@ -99,31 +104,25 @@ class Arrival(NamedTuple):
     end: float  # [s] LADFN's run's end
     before_stanley: float  # [m] xy error by then
     before_ladfn: float
-    grown_stanley: float  # [m] xy error grown from then to the run's end
-    grown_ladfn: float
-    seconds_stanley: float  # [s] from then to the run's end
-    seconds_ladfn: float
-
-
-def _trace(path: Path) -> np.ndarray:
-    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    rate_stanley: float  # [mm/s] xy error grown from then to the run's end, a second (nan: no time left)
+    rate_ladfn: float
 
 
 def arrival(stanley: Path, ladfn: Path) -> Arrival:
     s, lad = _trace(stanley), _trace(ladfn)
     away = np.flatnonzero(np.abs(lad["y_m"] - lad["y_m"][-1]) > SETTLED)
     settled = max(START_S, float(lad["t"][min(away[-1] + 1, len(lad) - 1)]) if len(away) else 0.0)
-    figures = []
+    before, rate = [], []
     for data in (s, lad):
         k = min(int(np.searchsorted(data["t"], settled - 1e-6)), len(data) - 1)
-        figures.append((float(data["xy_error_m"][k]), float(data["xy_error_m"][-1] - data["xy_error_m"][k]),
-                        float(data["t"][-1] - data["t"][k])))
-    (bs, gs, ss), (bl, gl, sl) = figures
-    return Arrival(settled, float(lad["t"][-1]), bs, bl, gs, gl, ss, sl)
+        seconds = float(data["t"][-1] - data["t"][k])
+        before.append(float(data["xy_error_m"][k]))
+        rate.append(1000 * float(data["xy_error_m"][-1] - data["xy_error_m"][k]) / seconds if seconds > 0 else np.nan)
+    return Arrival(settled, float(lad["t"][-1]), *before, *rate)
 
 
 def _reached(trace: Path) -> bool:
-    return json.loads((trace.parent / "metrics.json").read_text()).get("end_reason") == "goal"
+    return json.loads((trace.parent / "metrics.json").read_text()).get("end_reason") == GOAL
 
 
 def arrival_table(sweep: Path, traces: list[Path], key) -> None:
@@ -132,8 +131,8 @@ def arrival_table(sweep: Path, traces: list[Path], key) -> None:
     for trace in traces:
         scene, estimator, method = trace.relative_to(sweep).parts[:3]
         if method.startswith("stanley"):
-            partner = sweep / scene / estimator / method.replace("stanley", "ladfn") / trace.relative_to(
-                sweep / scene / estimator / method)
+            partner = sweep.joinpath(scene, estimator, method.replace("stanley", "ladfn"),
+                                     *trace.relative_to(sweep).parts[3:])
             if partner.is_file() and _reached(trace) and _reached(partner):
                 pairs[key(scene), estimator.replace("_", "+"), method.endswith("_f")].append(arrival(trace, partner))
     print(f"\nFrom LADFN's arrival in its final lane (within {SETTLED:g} m of its final Y to the end, not before "
@@ -142,13 +141,10 @@ def arrival_table(sweep: Path, traces: list[Path], key) -> None:
           "Stanley / LADFN [m] | grown per s after, Stanley / LADFN [mm/s] |")
     print("|---|---|---|---|---|---|---|")
     for (scene, estimator, filtered), values in sorted(pairs.items()):
-        a = Arrival(*np.median(values, axis=0))
-        rates = [np.median([1000 * g / t for g, t in zip(*v) if t > 0]) for v in (
-            ([x.grown_stanley for x in values], [x.seconds_stanley for x in values]),
-            ([x.grown_ladfn for x in values], [x.seconds_ladfn for x in values]))]
+        a = Arrival(*np.nanmedian(values, axis=0))
         print(f"| {scene} | {estimator} | {'+F' if filtered else 'no filter'} | {len(values)} "
               f"| {a.settled:.1f} / {a.end:.1f} | {a.before_stanley:.3f} / {a.before_ladfn:.3f} "
-              f"| {rates[0]:.2f} / {rates[1]:.2f} |")
+              f"| {a.rate_stanley:.2f} / {a.rate_ladfn:.2f} |")
 
 
 def main() -> None:

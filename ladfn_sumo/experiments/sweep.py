@@ -113,16 +113,9 @@ def job_config(job: Job):
         return load_config(None, own)
     import yaml
 
-    return load_config(None, _layered(yaml.safe_load(job.settings) or {}, own))
+    from ladfn_sumo.config import layered
 
-
-def _layered(under: dict, over: dict) -> dict:
-    """``over`` on top of ``under``, nested sections merged key by key (the job's estimator on
-    top of a file's ``odometry.loam`` settings keeps the file's others)."""
-    out = dict(under)
-    for key, value in over.items():
-        out[key] = _layered(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
-    return out
+    return load_config(None, layered(yaml.safe_load(job.settings) or {}, own))
 
 
 def check_jobs(jobs: list[Job]) -> None:
