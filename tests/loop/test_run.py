@@ -243,6 +243,7 @@ def test_the_shipped_planner_drives_the_traffic_scenes_to_the_goal(tmp_path, sce
     ("reproduce_paper.py", ["--jobs", "0"], "--jobs 0"),
     ("generate_scenes.py", ["--paper", "--install"], "exists; pass --overwrite to replace the shipped scenes"),
     ("turn_cost.py", ["no_such_sweep"], "no_such_sweep: no run folders with trace.csv"),
+    ("lane_changes.py", ["no_such_run", "--fcd", "no_such.xml"], "--fcd no_such.xml: no such file"),
     ("generate_scenes.py", ["--install", "--seed", "0", "--count", "2"], "give --paper --install, without --out"),
     ("reproduce_paper.py", ["--address", "10.0.0.1:6379"], "--address is for --backend ray"),
 ])
