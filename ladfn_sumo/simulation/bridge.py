@@ -34,6 +34,9 @@ class SumoConfig(BaseModel):
     step_length: float = Field(0.1, gt=0.0, le=1.0)  # [s]; one tick, one LIDAR sweep
     max_insert_wait: float = Field(30.0, gt=0.0)  # [s] simulated wait for the ego to depart
     warnings: bool = False  # SUMO's own warnings on stderr (emergency braking etc.)
+    # [s] how long the traffic's lane changes take (SUMO's --lanechange.duration); 0: SUMO's default, a whole
+    # lane in one step (docs/regime.md: what that does to the estimate)
+    lane_change_duration: float = Field(0.0, ge=0.0, le=10.0)
     extra_args: list[str] = []  # appended to SUMO's command line
 
 
@@ -68,6 +71,8 @@ class SumoBridge:
         ]
         if not self.config.warnings:
             cmd += ["--no-warnings", "true"]
+        if self.config.lane_change_duration > 0:
+            cmd += ["--lanechange.duration", f"{self.config.lane_change_duration:g}"]
         return cmd + list(self.config.extra_args)
 
     def start(self) -> None:

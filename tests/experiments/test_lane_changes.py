@@ -19,15 +19,15 @@ VAN = ('<vehicle id="van" type="van" route="r" depart="0" departPos="45" departL
 
 @pytest.fixture(scope="module", params=[0, 2], ids=["instant", "over 2 s"])
 def run(request, tmp_path_factory):
-    """A 90 m Vanilla Stanley run with SUMO's FCD of it, lane changes instant or over 2 s."""
+    """A 90 m Vanilla Stanley run with SUMO's FCD of it, lane changes instant or over 2 s
+    (``sumo.lane_change_duration``)."""
     folder = tmp_path_factory.mktemp("lane_changes")
     straight_network(folder, length=200.0)
     routes(folder, VAN, run_length=90.0)
     scene = write_sumocfg(folder, "n.net.xml", "r.rou.xml")
     fcd, duration = folder / "fcd.xml", request.param
     extra = ["--fcd-output", str(fcd), "--fcd-output.attributes", "lane,pos,posLat"]
-    extra += ["--lanechange.duration", str(duration)] if duration else []
-    (folder / "fcd.yaml").write_text(f"sumo: {{extra_args: {extra}}}\n")
+    (folder / "fcd.yaml").write_text(f"sumo: {{lane_change_duration: {duration}, extra_args: {extra}}}\n")
     done = subprocess.run([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--method", "stanley", "--config",
                            str(folder / "fcd.yaml"), "--out", str(folder / "run"), "--quiet"],
                           capture_output=True, text=True, cwd=ROOT)
