@@ -1,0 +1,4 @@
+sumo:
+  extra_args:
+  - --lanechange.duration
+  - '3'
