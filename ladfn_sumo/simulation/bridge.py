@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import libsumo
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ladfn_sumo.errors import LadfnError, ScenarioError
 from ladfn_sumo.simulation.scenario import Scenario
@@ -38,6 +38,12 @@ class SumoConfig(BaseModel):
     # lane in one step (docs/regime.md: what that does to the estimate)
     lane_change_duration: float = Field(0.0, ge=0.0, le=10.0)
     extra_args: list[str] = []  # appended to SUMO's command line
+
+    @model_validator(mode="after")
+    def _one_lane_change_duration(self) -> "SumoConfig":
+        if self.lane_change_duration > 0 and "--lanechange.duration" in self.extra_args:
+            raise ValueError("lane_change_duration and --lanechange.duration in extra_args: give one of them")
+        return self
 
 
 @dataclass(frozen=True)

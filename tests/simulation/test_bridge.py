@@ -103,3 +103,11 @@ def test_same_seed_same_traffic(tiny_scene):
                 bridge.step()
             tracks.append(bridge.traffic())
     assert tracks[0] == tracks[1]
+
+
+def test_a_lane_change_duration_is_given_once():
+    from pydantic import ValidationError
+
+    assert SumoConfig(lane_change_duration=3).lane_change_duration == 3  # its effect: tests/experiments/test_lane_changes
+    with pytest.raises(ValidationError, match="give one of them"):
+        SumoConfig(lane_change_duration=3, extra_args=["--lanechange.duration", "2"])
