@@ -152,12 +152,15 @@ class Decider:
                                                    for c in sec.connections})
                         for k, sec in enumerate(sections) if sec.junction and k > 0]
         self.held_to = -math.inf  # [m] once handed back early, LADFN follows the lanes through that junction
+        self.s_start: float | None = None  # [m] where the estimate began on the route frame
 
     def __call__(self, t: float, seen: Estimate, car: BicycleState, traffic: tuple[VehicleBox, ...],
                  signals: dict[str, str] | None = None) -> Command:
         clock = time.perf_counter()
         pc = self.config.planner
         (s_est, y_est), = self.frame.to_frenet(np.array([seen.box[:2]]))
+        if self.s_start is None:
+            self.s_start = float(s_est)
         if self.planner is not None:
             self.held_to = max(self.held_to, self._rejoin_before(s_est, y_est))
         at_junction = self._near_junction(s_est, pc.junction_hold) or s_est - self.half <= self.held_to
@@ -272,14 +275,26 @@ class Decider:
         section = frame.section(x_e)
         cars = [(xv - x_e, yv, v.speed * pc.step_duration, v.length, v.width) for v, xv, yv in around
                 if abs(xv - x_e) < 60.0]
-        state = PlannerState(0.0, float(y_e), float(seen.y_c), section.edge_left - pc.edge_clearance,
-                             section.edge_right + pc.edge_clearance,
+        edge_left, edge_right = shown_edges(section, pc, x_e - self.s_start)
+        state = PlannerState(0.0, float(y_e), float(seen.y_c), edge_left, edge_right,
                              np.array(cars, dtype=float).reshape(-1, 5), car.speed * pc.step_duration)
         plan = self.planner.plan(state)
         waypoints = trackable_waypoints(plan.waypoints, self.planner.smoothing, pc.max_lateral_slope)
         world = frame.to_world(np.column_stack([waypoints[:, 0] + x_e, waypoints[:, 1]]))
         world[0] = seen.box[:2]
         return ArcSpline(world), plan.speeds
+
+
+def shown_edges(section, pc, driven: float) -> tuple[float, float]:
+    """The road edges (Y, left and right) the planner is shown ``driven`` metres after the
+    start: each ``planner.edge_clearance`` nearer, the clearance grown by
+    ``planner.edge_clearance_growth`` a metre driven — room for the estimate's lateral error,
+    which odometry only accumulates — but never to less than one lane's width of road between
+    them."""
+    width = section.edge_left - section.edge_right
+    grown = pc.edge_clearance + pc.edge_clearance_growth * max(0.0, driven)
+    clearance = min(grown, max(pc.edge_clearance, 0.5 * (width - width / len(section.lane_centres))))
+    return section.edge_left - clearance, section.edge_right + clearance
 
 
 class Actuator:
