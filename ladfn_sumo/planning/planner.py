@@ -59,8 +59,8 @@ class PlannerConfig(BaseModel):
     # the MDP's 1 m edge margin (the true centre) does not leave (docs/closed-loop.md)
     edge_clearance: float = Field(0.5, ge=0.0)
     # [m per m] the clearance grows with the distance driven since the start, as odometry's lateral error does
-    # (it only accumulates: no fix ever takes it back); 0: fixed. E.g. 0.0035, the estimator's worst calibrated
-    # drift (0.35 % of the run, docs/odometry.md), for long runs hugging an edge (docs/regime.md)
+    # (it only accumulates: no fix ever takes it back); 0: fixed. E.g. 0.0035: loam's drift at the lane centre
+    # with far facades in the open-loop calibration (0.34 %, docs/odometry.md row h), for long runs (docs/regime.md)
     edge_clearance_growth: float = Field(0.0, ge=0.0, le=0.1)
     # a masked model's shield: only actions after which braking for this many steps stays clear (mdp.safe_actions)
     stop_steps: int = Field(4, ge=0)
