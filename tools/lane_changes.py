@@ -2,13 +2,13 @@
 """The traffic's lane changes in a run, and what the estimate lost while each happened.
 
 A van that changes lanes beside the ego moves its points across the sweeps: SUMO's default
-lane change moves it a whole lane in one 0.1 s step, its continuous one
-(``--lanechange.duration``) over seconds. This reads SUMO's own trajectory output of a run
-(its FCD: every vehicle's lane, position along it and lateral offset each step) beside the run's trace.csv and
-prints each lane change of the traffic: when, which vehicle, from and to which lane, the
-ego's lane, how far ahead of the ego (+) or behind (-) along the lane, how long the vehicle
-moved sideways (0: in one step), and the xy and yaw error the run's estimate made from the
-change's first sideways step to WINDOW seconds after it.
+lane change moves it a whole lane in one 0.1 s step, its continuous one over seconds
+(``sumo.lane_change_duration``, SUMO's ``--lanechange.duration``). This reads SUMO's own
+trajectory output of a run (its FCD: every vehicle's lane, position along it and lateral
+offset each step) beside the run's trace.csv and prints each lane change of the traffic:
+when, which vehicle, from and to which lane, the ego's lane, how far ahead of the ego (+) or
+behind (-) along the lane, how long the vehicle moved sideways (0: in one step), and the xy
+and yaw error the run's estimate made from the change's first sideways step to 3 s after it.
 
     # a run with SUMO's FCD written beside it; fcd.yaml:
     #   sumo: {extra_args: ["--fcd-output", "results/lc/fcd.xml", "--fcd-output.attributes", "lane,pos,posLat"]}
