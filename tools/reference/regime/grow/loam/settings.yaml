@@ -1,0 +1,2 @@
+planner:
+  edge_clearance_growth: 0.0035
