@@ -29,8 +29,9 @@ from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
 from ladfn_sumo.planning.mdp import PlannerState
+from ladfn_sumo.planning.planner import PlannerConfig
 from ladfn_sumo.sensor.lidar import Scan
-from ladfn_sumo.simulation.network import RouteFrame
+from ladfn_sumo.simulation.network import RoadSection, RouteFrame
 from ladfn_sumo.simulation.vehicles import VehicleBox
 
 
@@ -285,7 +286,7 @@ class Decider:
         return ArcSpline(world), plan.speeds
 
 
-def shown_edges(section, pc, driven: float) -> tuple[float, float]:
+def shown_edges(section: RoadSection, pc: PlannerConfig, driven: float) -> tuple[float, float]:
     """The road edges (Y, left and right) the planner is shown ``driven`` metres after the
     start: each ``planner.edge_clearance`` nearer, the clearance grown by
     ``planner.edge_clearance_growth`` a metre driven — room for the estimate's lateral error,
