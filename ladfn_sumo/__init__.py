@@ -11,17 +11,3 @@ benchmarks, calibration, reports) and ``run`` (the closed loop's CLI).
 
 __version__ = "0.1.0"
 
-
-def _register_envs() -> None:
-    # Registering by entry-point string keeps `import ladfn_sumo` light: highway-env and
-    # the environment module are only imported when the environment is made.
-    import gymnasium
-
-    if "ladfn-waypoint-v0" not in gymnasium.registry:
-        gymnasium.register(
-            id="ladfn-waypoint-v0",
-            entry_point="ladfn_sumo.planning.env:WaypointEnv",
-        )
-
-
-_register_envs()

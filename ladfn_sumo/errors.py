@@ -103,7 +103,25 @@ def caused_by_interrupt(error: BaseException) -> bool:
 
 def interrupted(what: str) -> NoReturn:
     print(f"interrupted: {what}", file=sys.stderr)
+    _forget_unhandled_interrupt()
     sys.exit(EXIT_INTERRUPTED)
+
+
+def _forget_unhandled_interrupt() -> None:
+    """CPython latches a process-wide flag (``_Py_UnhandledKeyboardInterrupt``) whenever a
+    KeyboardInterrupt leaves code run by exec() or eval() of a string, and never clears it
+    when that interrupt is caught further up; at exit, with the flag set, the interpreter
+    kills itself with SIGINT whatever status sys.exit gave. numpy's and the standard
+    library's imports build functions that way, so a Ctrl-C or SIGTERM that lands in an
+    import ended a run as death by SIGINT (-2) after its one-line message: measured, the
+    flag read 0 in the handler and 1 here in every such run. We caught the interrupt, so
+    it is handled: clear the flag. An interpreter without the symbol keeps its own rule."""
+    import ctypes
+
+    try:
+        ctypes.c_int.in_dll(ctypes.pythonapi, "_Py_UnhandledKeyboardInterrupt").value = 0
+    except (AttributeError, ValueError):  # not exported by this interpreter (3.12 keeps it in _PyRuntime)
+        pass
 
 
 _signalled = False  # a SIGINT or SIGTERM has come (interruptible's handlers)

@@ -87,7 +87,8 @@ def overrides(args: argparse.Namespace) -> dict:
 
 
 def run(args: argparse.Namespace) -> dict:
-    from ladfn_sumo.experiments.outputs import check_out
+    with held_signals():  # numpy's and scipy's imports, whole (errors.held_signals)
+        from ladfn_sumo.experiments.outputs import check_out
 
     if args.out is not None:  # writable? first: the stages' imports alone take seconds
         check_out(args.out, overwrite=True)

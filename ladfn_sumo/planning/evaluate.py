@@ -13,7 +13,6 @@ from typing import Callable
 
 import gymnasium as gym
 import numpy as np
-from sb3_contrib import MaskablePPO
 
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import TERMS, Dynamics, PlannerState, RewardConfig
@@ -59,6 +58,8 @@ def act(model, obs: np.ndarray, state: PlannerState, config: RewardConfig, dynam
     at a fraction of the cost); when none passes, it brakes if that step is safe, and
     otherwise the one-step mask alone decides.
     Evaluation and the runtime planner both act through this."""
+    from sb3_contrib import MaskablePPO  # imported here: the planner's configuration needs no torch
+
     if not isinstance(model, MaskablePPO):
         return int(model.predict(obs, deterministic=True)[0])
     mask = mdp.safe_actions(state, config, dynamics)

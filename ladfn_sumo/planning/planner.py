@@ -25,14 +25,12 @@ from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
-from sb3_contrib import MaskablePPO
 
-from ladfn_sumo.errors import ConfigError
+from ladfn_sumo.errors import ConfigError, held_signals
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 from ladfn_sumo.planning.evaluate import act, greedy_action, keep_lane_action
 from ladfn_sumo.planning.mdp import Dynamics, PlannerState
-from ladfn_sumo.planning.training import load_model
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"  # the vehicle MDP's
 PAPER_MODEL = DEFAULT_MODEL.with_name("ladfn_ppo_paper.zip")  # the paper MDP's
@@ -90,6 +88,9 @@ class Planner:
             if not path.is_file():
                 raise ConfigError(f"{path}: planner model not found; train one with python tools/train_planner.py")
             trained = self._check_card(path.with_suffix(".json"))
+            with held_signals():  # torch and SB3, only where a model is loaded; errors.held_signals
+                from ladfn_sumo.planning.training import load_model
+
             try:
                 self.model = load_model(path)
             except (zipfile.BadZipFile, KeyError, ValueError) as error:
@@ -115,6 +116,8 @@ class Planner:
     @property
     def masked(self) -> bool:
         """Whether the model was trained with the safety mask (it then acts with it)."""
+        from sb3_contrib import MaskablePPO
+
         return isinstance(self.model, MaskablePPO)
 
     def _check_card(self, card_path: Path) -> dict:

@@ -52,7 +52,6 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import EvalCallback
 from stable_baselines3.common.env_util import make_vec_env
 
-import ladfn_sumo  # noqa: F401  (registers ladfn-waypoint-v0)
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.evaluate import evaluate, greedy, ppo_policy
 

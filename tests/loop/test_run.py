@@ -166,25 +166,54 @@ def test_a_finished_result_is_refused_without_overwrite(short_scene, tmp_path):
     assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
-def test_an_interrupted_run_exits_130_in_one_line_and_leaves_the_earlier_result(tmp_path, signum):
+INTERRUPTS = 20  # the CLI's status after Ctrl-C / SIGTERM must not depend on when it lands, nor on load
+
+
+def test_an_interrupted_run_exits_130_in_one_line_every_time_under_load_and_leaves_the_earlier_result(tmp_path):
+    """Twenty interrupts, SIGINT and SIGTERM in turn, at seeded moments 0-4 s after the handlers are
+    in place — the imports, the world, SUMO's start and the first ticks — with two busy processes
+    beside: every one ends with status 130 and one line, no staging folder, the earlier result kept.
+    (An interrupt landing in an import once ended the run as death by SIGINT: errors.interrupted.)"""
     straight_network(tmp_path, length=420.0)
     routes(tmp_path, "", run_length=350.0)  # about 45 s to drive: still running when interrupted
     scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")
     out = tmp_path / "results" / "kept"
     out.mkdir(parents=True)
     (out / "metrics.json").write_text('{"earlier": true}')
-    run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--out", str(out), "--overwrite",
-                            "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
-    time.sleep(8.0)  # imports, world, SUMO and the first ticks
-    assert run.poll() is None, run.communicate()
-    run.send_signal(signum)
-    _, stderr = run.communicate(timeout=60)
-    assert run.returncode == 130, stderr
-    assert stderr.strip().startswith("interrupted:") and stderr.strip().count("\n") == 0, stderr
+    delays = np.random.default_rng(0).uniform(0.0, 4.0, INTERRUPTS)
+    load = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    seen = []
+    try:
+        for k, delay in enumerate(delays):
+            signum = (signal.SIGINT, signal.SIGTERM)[k % 2]
+            run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--out", str(out),
+                                    "--overwrite", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                   text=True, cwd=ROOT)
+            _wait_for_handler(run, signal.SIGTERM)
+            time.sleep(delay)
+            assert run.poll() is None, run.communicate()
+            run.send_signal(signum)
+            _, stderr = run.communicate(timeout=60)
+            seen.append((signum.name, round(float(delay), 2), run.returncode, stderr.strip()))
+    finally:
+        for busy in load:
+            busy.kill()
+    wrong = [s for s in seen if s[2] != 130 or not s[3].startswith("interrupted:") or "\n" in s[3]]
+    assert not wrong, wrong
     assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["kept"], "a staging folder was left"
     assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]
     assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+
+
+def _wait_for_handler(process: subprocess.Popen, signum: int, timeout: float = 30.0) -> None:
+    """Until ``process`` catches ``signum`` (its bit in /proc's SigCgt): errors.interruptible has run."""
+    stop = time.monotonic() + timeout
+    while time.monotonic() < stop:
+        for line in open(f"/proc/{process.pid}/status"):
+            if line.startswith("SigCgt:") and int(line.split()[1], 16) >> (signum - 1) & 1:
+                return
+        time.sleep(0.005)
+    raise AssertionError(f"no handler for {signal.Signals(signum).name} after {timeout:g} s")
 
 
 def test_a_reader_that_goes_away_ends_the_run_quietly_as_sigpipe_would(short_scene, tmp_path):

@@ -8,7 +8,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
-import ladfn_sumo  # noqa: F401
+import ladfn_sumo.planning
 from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import Dynamics, PlannerState, RewardConfig
 
@@ -16,7 +16,7 @@ PAPER, VEHICLE = Dynamics(variant="paper"), Dynamics()
 
 
 def test_registered_and_registering_twice_is_harmless():
-    ladfn_sumo._register_envs()
+    ladfn_sumo.planning.register_envs()
     env = gym.make("ladfn-waypoint-v0")
     assert env.action_space.n == 20
     assert env.observation_space.shape == (17,)  # the vehicle MDP: + the ego's speed, + a length a slot
