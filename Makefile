@@ -5,11 +5,13 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+COMPILED := $(VENV)/.compiled
+KERNELS := $(shell grep -rl --include='*.py' '@njit' ladfn_sumo)
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: setup run test system-packages clean
 
-setup: system-packages $(STAMP)
+setup: system-packages $(STAMP) $(COMPILED)
 
 # open3d links libusb-1.0 at import time; Debian does not ship it by default.
 system-packages:
@@ -26,6 +28,12 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q torch==2.13.0
 	$(PY) -m pip install -q -e '.[test]'
 	touch $(STAMP)
+
+# numba compiles a kernel at its first call and caches it: here, once, so that the first run is
+# as fast as the tenth (again whenever a kernel's file changes).
+$(COMPILED): $(STAMP) $(KERNELS)
+	$(PY) -m ladfn_sumo.compile
+	touch $(COMPILED)
 
 run: setup
 	$(PY) -m ladfn_sumo.run scenarios/scene3.sumocfg --out results/scene3

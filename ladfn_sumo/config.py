@@ -83,7 +83,7 @@ def load_config(path: Path | None, overrides: dict | None = None) -> RunConfig:
 
 
 def layered(under: dict, over: dict) -> dict:
-    """``over`` on top of ``under``, nested sections merged key by key: ``--odometry loam+full``
+    """``over`` on top of ``under``, nested sections merged key by key: ``--odometry loam``
     (``odometry.loam.imu``) on top of a file's ``odometry.loam.degenerate_floor`` keeps the floor."""
     out = dict(under)
     for key, value in over.items():

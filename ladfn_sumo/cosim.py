@@ -11,10 +11,9 @@ once per tick, at its end.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import time
 from collections import defaultdict
+from dataclasses import dataclass, field
 
 import numpy as np
 

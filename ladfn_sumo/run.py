@@ -39,8 +39,17 @@ import argparse
 import time
 from pathlib import Path
 
-from ladfn_sumo.errors import (LadfnError, broken_pipe, caused_by_interrupt, check_numbers, fail, held_signals,
-                               interrupted, interruptible)
+from ladfn_sumo.errors import (
+    LadfnError,
+    broken_pipe,
+    caused_by_interrupt,
+    check_numbers,
+    fail,
+    held_signals,
+    interrupted,
+    interruptible,
+)
+from ladfn_sumo.odometry.names import ESTIMATORS, estimator_settings
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -50,8 +59,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--method", choices=["stanley", "ladfn"], default=None, help="default: ladfn")
     parser.add_argument("--filter", action="store_true", default=None, help='drop vehicle points ("+F")')
     parser.add_argument("--lidar-range", type=float, default=None, metavar="M", help="default: 45 m")
-    parser.add_argument("--odometry", choices=["kiss", "loam", "oracle"], default=None,
-                        help="loam: the LOAM-style estimator (default); kiss: KISS-ICP, for comparison; "
+    parser.add_argument("--odometry", choices=list(ESTIMATORS), default=None,
+                        help="loam: the LOAM-style estimator with the car's IMU (default); loam-lidar: the paper's "
+                             "LIDAR-only LOAM; loam-gyro: with the gyro only; kiss: KISS-ICP, for comparison; "
                              "oracle: the true pose (no drift: the planner's own closed-loop behaviour)")
     parser.add_argument("--policy", choices=["ppo", "greedy", "keep-lane"], default=None,
                         help="who picks ladfn's waypoints: the PPO model (default), or the MDP's greedy "
@@ -80,7 +90,7 @@ def overrides(args: argparse.Namespace) -> dict:
     if args.lidar_range is not None:
         chosen["lidar"]["range"] = args.lidar_range
     if args.odometry is not None:
-        chosen["odometry"]["backend"] = args.odometry
+        chosen["odometry"] = estimator_settings(args.odometry)
     if args.policy is not None:
         chosen["planner"]["policy"] = args.policy
     return {k: v for k, v in chosen.items() if v}
@@ -112,6 +122,7 @@ def run(args: argparse.Namespace) -> dict:
               + ("" if view.available() else "; no run.rrd without rerun-sdk: pip install 'ladfn_sumo[view]'"))
 
     with held_signals():  # and during open3d's, libsumo's, numba's
+        from ladfn_sumo.experiments.provenance import run_inputs
         from ladfn_sumo.experiments.report import write_results
         from ladfn_sumo.loop import ClosedLoop
 
@@ -127,16 +138,26 @@ def run(args: argparse.Namespace) -> dict:
             task = bar.add_task(name, total=1.0)  # metres once the loop reports them
             result = loop.run(lambda done, total: bar.update(task, completed=done, total=total))
             bar.update(task, completed=bar.tasks[0].total)  # an early end (collision, timeout) fills it too
-    wall = time.perf_counter() - start
-    result.timing["wall"] = wall
-    write_results(out, result, dump_config(config))
+    result.timing["wall"] = time.perf_counter() - start
+    write_results(out, result, dump_config(config), run_inputs(args.scenario, config.model_dump(mode="json")))
     m = result.metrics
     print(f"{out}: {m['end_reason']} after {m['distance_m']:.0f} m in {m['duration_s']:.1f} s simulated "
-          f"({m['duration_s'] / wall:.2f}x real time)")
+          f"({real_time(result):.2f}x real time over the loop's {m['ticks']} ticks)")
+    if result.timing.get("compile", 0.0) > 0.0:
+        print(f"  this first run compiled the loop's numba kernels ({result.timing['compile']:.0f} s, not counted "
+              "above); later runs load them from their cache (make setup compiles them)")
     print(f"  average drift {m['avg_drift_m']:.3f} m, final drift {m['final_drift_m']:.3f} m, "
           f"final yaw offset {m['yaw_offset_deg']:.2f} deg, APE RMSE {m['ape_rmse_m']:.3f} m "
           f"({m['ape_xy_rmse_m']:.3f} m in xy)")
     return m
+
+
+def real_time(result) -> float:
+    """Simulated seconds per wall second over the loop's ticks, less what numba spent
+    compiling in them: the speed of the loop itself, the same on the first run and the tenth."""
+    ticks = result.stage_ticks
+    busy = float(ticks["tick"].sum() - ticks["compile"].sum()) if "compile" in ticks else float(ticks["tick"].sum())
+    return result.metrics["duration_s"] / max(busy, 1e-9)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -7,7 +7,6 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT
 
 SCENE = str(ROOT / "scenarios" / "scene3.sumocfg")

@@ -25,7 +25,7 @@ LAYERS = [
     {"loop"},
     {"scenes"},
     {"experiments"},
-    {"run"},
+    {"run", "compile"},
 ]
 
 

@@ -10,9 +10,9 @@ from evo.core import metrics as evo_metrics
 from evo.core.trajectory import Plane
 from evo.tools import file_interface
 
-from ladfn_sumo.metrics import after_start, drift_metrics, path_length
 from ladfn_sumo.experiments.outputs import read_tum, tum_text, write_atomic
 from ladfn_sumo.geometry import planar_pose
+from ladfn_sumo.metrics import after_start, drift_metrics, path_length
 
 
 def _line(n: int = 50, step: float = 1.0) -> np.ndarray:

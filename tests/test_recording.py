@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, routes, straight_network, write_sumocfg
+
 from ladfn_sumo.experiments.outputs import read_tum
 from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.recording.replay import replay
@@ -88,7 +88,7 @@ def test_kiss_icps_own_pipeline_on_the_recording_gives_the_kiss_backends_traject
 
 
 def test_a_replay_with_the_runs_estimator_gives_the_runs_estimate(recorded):
-    times, poses, truth = replay(recorded / "rec", "loam+full")  # the run's: the default
+    times, poses, truth = replay(recorded / "rec", "loam")  # the run's: the default
     run_times, est = read_tum(recorded / "run" / "est.tum")
     _, gt = read_tum(recorded / "run" / "gt.tum")
     np.testing.assert_allclose(times, run_times, atol=1e-9)

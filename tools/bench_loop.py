@@ -5,7 +5,7 @@ judge among it) the median, p90 and mean ms a tick and its share, and the real-t
 on scene 3 with the default settings (LADFN, loam with the IMU, 45 m).
 
     python tools/bench_loop.py [--scenario scenarios/scene3.sumocfg] [--method ladfn] [--seed 0]
-    python tools/bench_loop.py --estimators loam loam+full   # side by side, one run each, this session
+    python tools/bench_loop.py --estimators loam loam-lidar   # side by side, one run each, this session
     python tools/bench_loop.py --all          # scenes 1-5, one line each
 
 With loam, also its registration's work a sweep: deskew rounds, pairing rounds and the
@@ -50,7 +50,7 @@ def main() -> None:
     parser.add_argument("--all", action="store_true", help="scenes 1-5, the real-time factor of each")
     parser.add_argument("--method", choices=["stanley", "ladfn"], default="ladfn")
     parser.add_argument("--estimators", nargs="+", choices=[e for e in ESTIMATORS if e != "oracle"],
-                        default=["loam+full"], help="each one whole run, side by side (default: loam+full, the loop's)")
+                        default=["loam"], help="each one whole run, side by side (default: loam, the loop's)")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     check_numbers(args, seed=(">=", 0))

@@ -27,17 +27,17 @@ Columns: drift = final xy error / distance, z = final height error / distance (b
 mean +- std over seeds), ramp = xy error at the end of the 2 s start ramp [m], and the
 registration time per sweep (median and p90 over all sweeps) [ms].
 
-    python tools/calibrate_odometry.py [--seeds 3] [--jobs 2] [--backends loam kiss]
-    python tools/calibrate_odometry.py --backends loam --variant ground-edges:ground_edges=true --seeds 1
-    python tools/calibrate_odometry.py --backends loam --variant last-sweep:motion_window=1 --seeds 1
-    python tools/calibrate_odometry.py --backends loam --ramp 0 --seeds 1          # start at speed
+    python tools/calibrate_odometry.py [--seeds 3] [--jobs 2] [--backends loam-lidar kiss]
+    python tools/calibrate_odometry.py --backends loam-lidar --variant last-sweep:motion_window=1 --seeds 1
+    python tools/calibrate_odometry.py --backends loam-lidar --ramp 0 --seeds 1          # start at speed
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
+import io
 import os
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -46,10 +46,9 @@ import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import check_numbers  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import check_numbers, fail
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts))
     "(a) rich, lane centre": ("rich", 0.0, False, ()),
@@ -82,8 +81,8 @@ def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: l
         name, _, pairs = spec.partition(":")
         items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
         if not name or not items or any(len(item) != 2 for item in items):
-            parser.error(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. ground-edges:ground_edges=true")
-        settings = estimator_settings("loam", loam={key: yaml.safe_load(value) for key, value in items})
+            parser.error(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
+        settings = estimator_settings("loam-lidar", loam={key: yaml.safe_load(value) for key, value in items})
         try:
             OdometryConfig(**settings)
         except ValidationError as err:
@@ -118,17 +117,22 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
-    parser.add_argument("--backends", nargs="+", default=["loam", "loam+gyro", "loam+full", "kiss"],
-                        choices=list(ESTIMATORS), help="loam: the paper's LIDAR-only; loam+gyro, loam+full: with the "
-                        "car's IMU (odometry/inertial.py); kiss: KISS-ICP")
+    parser.add_argument("--backends", nargs="+", default=["loam", "loam-lidar", "loam-gyro", "kiss"],
+                        choices=list(ESTIMATORS), help="loam: with the car's IMU (odometry/inertial.py); loam-lidar: "
+                        "the paper's LIDAR-only; loam-gyro: the gyro only; kiss: KISS-ICP")
     parser.add_argument("--variant", action="append", default=[], metavar="NAME:KEY=VALUE,...",
-                        help="a variant of the paper's loam registering the same sweeps, e.g. ground-edges:ground_edges=true")
+                        help="a variant of the paper's LIDAR-only loam registering the same sweeps, "
+                        "e.g. last-sweep:motion_window=1")
     parser.add_argument("--ride", choices=["body", "flat"], default="body",
                         help="body: the sensors on the sprung body (ISO 8608 class A road) with the IMU (default); "
                         "flat: the car on a perfect plane, no IMU (the calibration before the body)")
     parser.add_argument("--ramp", type=float, default=2.0, help="[s] from rest to speed; 0: at speed from the start")
     parser.add_argument("--stretches", nargs="+", default=list(STRETCHES), choices=list(STRETCHES), metavar="NAME")
+    parser.add_argument("--out", type=Path, default=None, metavar="DIR",
+                        help="also write DIR/drives.csv (a row a drive and estimator) and DIR/summary.md (the table)")
     args = parser.parse_args()
+    if args.out is not None and args.out.exists() and not args.out.is_dir():
+        fail(f"--out {args.out}: is a file; give a folder")
     check_numbers(args, seeds=(">=", 1), jobs=(">=", 1), ramp=(">=", 0))
     named = estimators(parser, args.backends, args.variant)
     share = max(1, (os.cpu_count() or 1) // args.jobs)
@@ -137,11 +141,19 @@ def main() -> None:
     start = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:
         results = [row for rows in pool.map(one_drive, jobs) for row in rows]
-    print(f"drift and z [% of distance], mean +- std over {args.seeds} seeds; ramp: xy error [m] at the end of the "
-          f"{args.ramp:g} s start; registration ms a sweep, median / p90 ({args.jobs} jobs, "
-          f"{time.perf_counter() - start:.0f} s wall)\n")
+    text = summary(results, named, args)
+    print(text.replace("\n\n|", f" ({args.jobs} jobs, {time.perf_counter() - start:.0f} s wall)\n\n|", 1))
+    if args.out is not None:
+        write_out(args.out, results, text)
+
+
+def summary(results: list, named: dict, args) -> str:
+    """The table: a row a stretch, for each estimator drift and z (mean +- std over the
+    seeds), the ramp's error and the registration's median / p90 ms; then the time a sweep."""
+    lines = [f"drift and z [% of distance], mean +- std over {args.seeds} seeds; ramp: xy error [m] at the end of the "
+             f"{args.ramp:g} s start; registration ms a sweep, median / p90", ""]
     header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" for n in named)
-    print(f"| stretch | {header} |\n|---|" + "---|---|---|---|" * len(named))
+    lines.append(f"| stretch | {header} |\n|---|" + "---|---|---|---|" * len(named))
     for stretch in args.stretches:
         cells = []
         for name in named:
@@ -152,14 +164,29 @@ def main() -> None:
                              else f"{values.mean():.2f}")
             ms = np.concatenate([r[4] for r in rows])
             cells.append(f"{np.median(ms):.0f} / {np.percentile(ms, 90):.0f}")
-        print(f"| {stretch} | " + " | ".join(cells) + " |")
-    print("\nregistration time over every sweep of every stretch [ms]:")
+        lines.append(f"| {stretch} | " + " | ".join(cells) + " |")
+    lines += ["", "registration time over every sweep of every stretch [ms]:"]
     base = np.concatenate([r[4] for r in results if r[0] == next(iter(named))])
     for name in named:
         ms = np.concatenate([r[4] for r in results if r[0] == name])
-        print(f"  {name}: median {np.median(ms):.1f}, p90 {np.percentile(ms, 90):.1f}, mean {ms.mean():.1f}, "
-              f"max {ms.max():.0f}; mean {ms.mean() / base.mean():.2f}x {next(iter(named))}'s")
+        lines.append(f"  {name}: median {np.median(ms):.1f}, p90 {np.percentile(ms, 90):.1f}, mean {ms.mean():.1f}, "
+                     f"max {ms.max():.0f}; mean {ms.mean() / base.mean():.2f}x {next(iter(named))}'s")
+    return "\n".join(lines) + "\n"
 
+
+def write_out(out: Path, results: list, text: str) -> None:
+    """OUT/drives.csv (a row a stretch, seed and estimator, full precision) and OUT/summary.md
+    (the table), each written whole."""
+    from ladfn_sumo.experiments.outputs import write_atomic
+
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(["stretch", "seed", "estimator", *COLUMNS, "ms_median", "ms_p90"])
+    for name, stretch, seed, figures, ms in results:
+        writer.writerow([stretch, seed, name, *(repr(float(figures[c])) for c in COLUMNS),
+                         f"{np.median(ms):.2f}", f"{np.percentile(ms, 90):.2f}"])
+    write_atomic(out / "drives.csv", buffer.getvalue())
+    write_atomic(out / "summary.md", text)
 
 if __name__ == "__main__":
     main()

@@ -8,9 +8,9 @@ the ego drives it open loop from rest to 8 m/s in 2 s, then 150 m at the lane ce
 and in the lane next to the facades (Y = +3.5 m), each seed once; every estimator registers
 the identical recorded sweeps (the sensors on the sprung body, with the IMU).
 
-    python tools/closeness_curve.py                          # 10 .. 30 m, 2 seeds, loam and loam+full
-    python tools/closeness_curve.py --distances 18 22 24 25 26 --seeds 3 --estimators loam
-    python tools/closeness_curve.py --quick                  # 2 distances, 1 seed, loam: a smoke check
+    python tools/closeness_curve.py                          # 10 .. 30 m, 2 seeds, loam and loam-lidar
+    python tools/closeness_curve.py --distances 18 22 24 25 26 --seeds 3 --estimators loam-lidar
+    python tools/closeness_curve.py --quick                  # 2 distances, 1 seed, loam-lidar: a smoke check
 
 Writes OUT/stretches/ (the scenarios), OUT/curve.csv (a row a drive and estimator),
 OUT/summary.md (drift % of distance, mean +- std over the seeds, per distance, lane and
@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import csv
 import os
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -31,10 +30,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import check_numbers, fail  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import check_numbers, fail
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 DISTANCES = (10.0, 12.0, 14.0, 16.0, 18.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 28.0, 30.0)  # finer near the cliff
 LANES = {"lane centre": 0.0, "hugging": 3.5}  # [m] Y of the drive
@@ -108,14 +106,14 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--distances", nargs="+", type=float, default=list(DISTANCES), metavar="M")
     parser.add_argument("--seeds", type=int, default=2)
-    parser.add_argument("--estimators", nargs="+", default=["loam", "loam+full"], choices=list(ESTIMATORS))
+    parser.add_argument("--estimators", nargs="+", default=["loam", "loam-lidar"], choices=list(ESTIMATORS))
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "closeness")
-    parser.add_argument("--quick", action="store_true", help="22 and 26 m, 1 seed, loam")
+    parser.add_argument("--quick", action="store_true", help="22 and 26 m, 1 seed, loam-lidar")
     args = parser.parse_args(argv)
     check_numbers(args, distances=(">", 4.0), seeds=(">=", 1), jobs=(">=", 1))
     if args.quick:
-        args.distances, args.seeds, args.estimators = [22.0, 26.0], 1, ["loam"]
+        args.distances, args.seeds, args.estimators = [22.0, 26.0], 1, ["loam-lidar"]
     if args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out}: is a file; give a folder")
     from ladfn_sumo.scenes.road import netconvert
@@ -133,11 +131,18 @@ def main(argv=None) -> None:
         writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
-    text = (f"Open-loop drift against the facades' distance ({args.seeds} seeds, "
-            f"{(time.perf_counter() - start) / 60:.1f} min wall on {args.jobs} workers):\n\n" + summary_markdown(rows))
-    (args.out / "summary.md").write_text(text)
-    figure(args.out / "curve.png", rows)
-    print(text)
+    print(report(args.out, args.seeds) + f"\n{(time.perf_counter() - start) / 60:.1f} min wall on {args.jobs} workers")
+
+
+def report(out: Path, seeds: int) -> str:
+    """OUT/summary.md and OUT/curve.png from OUT/curve.csv; returns the summary."""
+    with open(out / "curve.csv", newline="") as handle:
+        rows = [{**r, "distance_m": float(r["distance_m"]), "seed": int(r["seed"]), "drift_pct": float(r["drift_pct"]),
+                 "z_pct": float(r["z_pct"])} for r in csv.DictReader(handle)]
+    text = f"Open-loop drift against the facades' distance ({seeds} seeds):\n\n" + summary_markdown(rows)
+    (out / "summary.md").write_text(text)
+    figure(out / "curve.png", rows)
+    return text
 
 
 if __name__ == "__main__":

@@ -31,9 +31,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, interruptible  # noqa: E402
+from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, interruptible
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -60,7 +59,15 @@ def parse(argv=None) -> argparse.Namespace:
 
 
 def mdp_tables(args) -> None:
-    from ladfn_sumo.planning.evaluate import TERMS, evaluate, greedy, keep_lane, plan_smoothness, ppo_policy, random_policy
+    from ladfn_sumo.planning.evaluate import (
+        TERMS,
+        evaluate,
+        greedy,
+        keep_lane,
+        plan_smoothness,
+        ppo_policy,
+        random_policy,
+    )
     from ladfn_sumo.planning.planner import DEFAULT_MODEL, PAPER_MODEL, Planner, PlannerConfig, model_variant
     from ladfn_sumo.planning.training import load_model
 

@@ -29,9 +29,8 @@ from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible  # noqa: E402
+from ladfn_sumo.errors import LadfnError, fail, interrupted, interruptible
 
 
 def main(argv=None) -> None:

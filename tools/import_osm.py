@@ -25,9 +25,8 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, fail  # noqa: E402
+from ladfn_sumo.errors import LadfnError, fail
 
 TYPEMAP = ROOT / "tools" / "osm" / "typemap.xml"
 NETCONVERT = ["--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "true", "--junctions.join", "true",

@@ -3,7 +3,7 @@
 netgenerate 4x4 grid with lights, and the shipped OpenStreetMap sample), every method,
 traffic along the route and across it.
 
-    python tools/junction_benchmark.py                       # 30 routes, oracle and loam+full, the four methods
+    python tools/junction_benchmark.py                       # 30 routes, oracle and loam, the four methods
     python tools/junction_benchmark.py --routes 6 --odometry oracle --jobs 2
     python tools/junction_benchmark.py --quick               # 3 routes, oracle, Vanilla Stanley and LADFN
 
@@ -18,17 +18,16 @@ from __future__ import annotations
 
 import argparse
 import csv
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, fail, interruptible  # noqa: E402
-from ladfn_sumo.experiments import backends, junctions, sweep  # noqa: E402
-from ladfn_sumo.loop.route import LATERAL_LIMIT  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import LadfnError, fail, interruptible
+from ladfn_sumo.experiments import backends, junctions, sweep
+from ladfn_sumo.experiments.provenance import source_commit
+from ladfn_sumo.loop.route import LATERAL_LIMIT
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -36,7 +35,7 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--routes", type=int, default=30, help="how many seeded routes")
     parser.add_argument("--seed", type=int, default=0, help="the routes' seed (route k from default_rng([seed, k]))")
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
-    parser.add_argument("--odometry", nargs="+", default=["oracle", "loam+full"], choices=list(ESTIMATORS))
+    parser.add_argument("--odometry", nargs="+", default=["oracle", "loam"], choices=list(ESTIMATORS))
     parser.add_argument("--jobs", type=int, default=2, help="worker processes, one SUMO each")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "junctions")
     parser.add_argument("--config", type=Path, default=None, metavar="FILE",
@@ -70,10 +69,13 @@ def main(argv=None) -> None:
     nets = junctions.networks(args.out / "networks", ROOT)
     specs = {spec.name: spec for spec in (junctions.draw(args.seed, k, nets) for k in range(args.routes))}
     scenarios = {name: junctions.write(spec, nets, args.out / "routes") for name, spec in specs.items()}
-    share = 1
-    all_jobs = [sweep.Job(str(cfg), name, label, 45.0, 0, odometry, share, settings=args.settings)
+    share, commit = 1, source_commit()
+    all_jobs = [sweep.Job(str(cfg), name, label, 45.0, 0, odometry, share, settings=args.settings, commit=commit)
                 for name, cfg in scenarios.items() for odometry in args.odometry for label in args.methods]
-    todo = [job for job in all_jobs if not sweep.done(job, args.out / "runs")]
+    try:
+        todo = sweep.pending(all_jobs, args.out / "runs")
+    except LadfnError as err:
+        fail(str(err))
     print(f"{len(specs)} routes, {len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done")
     start = time.perf_counter()
     failed = backends.run_with_progress(todo, args.out / "runs", "junctions", "local", args.jobs)
@@ -85,10 +87,9 @@ def main(argv=None) -> None:
     turns = "".join(spec.turns for spec in specs.values())
     text = (f"{len(specs)} routes (seed {args.seed}): {sum(s.network == 'grid' for s in specs.values())} on the grid, "
             f"{sum(s.network == 'osm' for s in specs.values())} on the OSM sample; turns: {turns.count('r')} right, "
-            f"{turns.count('l')} left, {turns.count('s')} straight on. Wall time "
-            f"{(time.perf_counter() - start) / 60:.1f} min.\n\n" + junctions.summary_markdown(rows, LATERAL_LIMIT))
+            f"{turns.count('l')} left, {turns.count('s')} straight on.\n\n" + junctions.summary_markdown(rows, LATERAL_LIMIT))
     (args.out / "summary.md").write_text(text)
-    print(text)
+    print(text + f"\nthis invocation took {(time.perf_counter() - start) / 60:.1f} min")
     backends.exit_on_failures(failed)
 
 

@@ -26,14 +26,12 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import sys
 from pathlib import Path
 from typing import NamedTuple
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import fail  # noqa: E402
+from ladfn_sumo.errors import fail
 
 WINDOW = 3.0  # [s] after a lane change's first sideways step: the estimate's error made in it
 SIDEWAYS = 0.05  # [m] off its lane's centre: the vehicle is moving between lanes

@@ -27,13 +27,11 @@ drives every vehicle but the ego.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, check_numbers, fail  # noqa: E402
+from ladfn_sumo.errors import LadfnError, check_numbers, fail
 
 
 def main(argv=None) -> None:

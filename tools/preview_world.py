@@ -14,7 +14,6 @@ import argparse
 from pathlib import Path
 
 from ladfn_sumo.errors import LadfnError, check_numbers, fail
-from ladfn_sumo.experiments.preview import write_preview
 
 
 def main() -> None:
@@ -26,6 +25,14 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("preview.png"))
     args = parser.parse_args()
     check_numbers(args, time=(">=", 0), seed=(">=", 0), lidar_range=(">", 0))
+    from ladfn_sumo.simulation.scenario import load_scenario
+
+    try:
+        load_scenario(args.scenario)  # a wrong file is one line before the world's imports
+    except LadfnError as err:
+        fail(str(err))
+    from ladfn_sumo.experiments.preview import write_preview
+
     try:
         print(write_preview(args.scenario, args.out, args.time, args.seed, args.lidar_range))
     except LadfnError as err:

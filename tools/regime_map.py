@@ -5,15 +5,14 @@ a van between the ego and the features) — a family of scenes is drawn from the
 (``scenes.rules``) with that one parameter moved, and the four methods drive each (the
 unfiltered pair only where there is no traffic), 45 m, seed 0, with each estimator.
 
-    python tools/regime_map.py                  # 4 bands x 3 traffic x loam, loam+full, 8 scenes a cell
+    python tools/regime_map.py                  # 4 bands x 3 traffic x loam, loam-lidar, 8 scenes a cell
     python tools/regime_map.py --scenes 12 --bands 18-20 22-24 --traffic none between
-    python tools/regime_map.py --quick          # two cells, one scene each, loam: a minute-scale check
+    python tools/regime_map.py --quick          # two cells, one scene each, loam-lidar: a minute-scale check
     python tools/regime_map.py --worlds lone --traffic none --bands 18-20 22-24 26-28   # the curve's world
     python tools/regime_map.py --backend ray --address HEAD:6379   # as Ray tasks (pip install ray)
 
-The default grid is 640 runs of 100-150 m: 112 minutes on the 2-core machine it was first
-run on, its loam+full half 25.6 minutes on a faster one (--jobs 2; docs/regime.md has its
-reading; the copy is tools/reference/regime/). The runs are
+The default grid is 640 runs of 100-150 m, about an hour with --jobs 2 on two cores
+(tools/reference/README.md has the last wall time; docs/regime.md its reading). The runs are
 the sweep's (``experiments.sweep``: a folder a run, finished runs skipped, so an interrupted
 map resumes; Ctrl-C stops it cleanly), the scenes written once into OUT/scenes/ and kept.
 
@@ -28,16 +27,14 @@ from __future__ import annotations
 import argparse
 import csv
 import os
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, interruptible  # noqa: E402
-from ladfn_sumo.experiments import backends, regime, sweep  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, interruptible
+from ladfn_sumo.experiments import backends, regime, sweep
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 CELL_COLUMNS = ("world", "band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg",
                 "low_avg", "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley",
@@ -68,8 +65,8 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--worlds", nargs="+", choices=list(regime.WORLDS), default=["rules"],
                         help="rules: the family's alternating rich and poor blocks (default); lone: one facade row "
                              "along the whole run and nothing else, the closeness curve's world")
-    parser.add_argument("--estimators", nargs="+", choices=list(ESTIMATORS), default=["loam", "loam+full"],
-                        help="LIDAR-only (loam) and with the car's IMU (loam+full) by default")
+    parser.add_argument("--estimators", nargs="+", choices=list(ESTIMATORS), default=["loam", "loam-lidar"],
+                        help="with the car's IMU (loam) and LIDAR-only (loam-lidar) by default")
     parser.add_argument("--jobs", type=int, default=None,
                         help="local: worker processes, one SUMO each (default 2); ray: runs in flight at once "
                              "(default 0: as many as the cluster's CPUs take)")
@@ -80,12 +77,16 @@ def parse(argv=None) -> argparse.Namespace:
                         help="a run configuration (YAML, as for python -m ladfn_sumo.run --config) under every "
                              "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
                              "top; the folder keeps it (settings.yaml) and refuses other settings later")
+    parser.add_argument("--reuse", type=Path, default=None, metavar="BASE",
+                        help="another map's --out: each run it holds with identical inputs (the same scene files, the "
+                             "same configuration as far as the run reads it — a Vanilla Stanley run reads none of "
+                             "LADFN's planner keys — and the same clean commit) is copied, not run again")
     parser.add_argument("--quick", action="store_true",
-                        help="one band (22-24 m), no traffic and a van between, one scene of 60 m (or --run), loam")
+                        help="one band (22-24 m), no traffic and a van between, one scene of 60 m (or --run), loam-lidar")
     args = parser.parse_args(argv)
     check_numbers(args, scenes=(">=", 1), seed=(">=", 0))
     if args.quick:
-        args.bands, args.traffic, args.scenes, args.estimators = [(22.0, 24.0)], ["none", "between"], 1, ["loam"]
+        args.bands, args.traffic, args.scenes, args.estimators = [(22.0, 24.0)], ["none", "between"], 1, ["loam-lidar"]
     if args.run is None:
         args.run = (60.0, 60.0) if args.quick else regime.RUN
     if args.jobs is None:
@@ -94,6 +95,8 @@ def parse(argv=None) -> argparse.Namespace:
         fail(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
+    if args.reuse is not None and not (args.reuse / "runs").is_dir():
+        fail(f"--reuse {args.reuse}: holds no map's runs (no runs/ folder); give a map's --out")
     try:
         args.settings = sweep.read_settings(args.config)
     except LadfnError as err:
@@ -136,13 +139,18 @@ def main(argv=None) -> None:
             scenes = regime.write_cell(cell, args.seed, args.scenes, args.out / "scenes" / cell.name, tool)
             all_jobs += regime.jobs(cell, scenes, args.estimators, share, args.settings)
         sweep.check_jobs(all_jobs)
+        todo = sweep.pending(all_jobs, args.out / "runs")
     except LadfnError as err:
         fail(str(err))
     except KeyboardInterrupt:
         interrupted("while writing the scenes; the finished ones are kept, run the same command again to resume")
-    todo = [job for job in all_jobs if not sweep.done(job, args.out / "runs")]
     print(f"{len(cells)} cells x {len(args.estimators)} estimators, {args.scenes} scenes a cell: {len(all_jobs)} runs, "
-          f"{len(all_jobs) - len(todo)} already done, {len(todo)} to run")
+          f"{len(all_jobs) - len(todo)} already done", end="")
+    if args.reuse is not None:
+        left = sweep.reuse(todo, args.out / "runs", args.reuse / "runs")
+        print(f", {len(todo) - len(left)} with identical inputs copied from {args.reuse}", end="")
+        todo = left
+    print(f", {len(todo)} to run")
     start = time.perf_counter()
     failed = backends.run_with_progress(todo, args.out / "runs", "map", args.backend, args.jobs, args.address)
     wall = time.perf_counter() - start

@@ -4,8 +4,8 @@ project's estimators: a recording made once is the identical input for each of t
 through its KISS-ICP folder, KITTI layout and TUM ground truth, for anyone else's).
 
     python -m ladfn_sumo.run scenarios/scene3.sumocfg --record recordings/scene3
-    python tools/replay.py recordings/scene3                         # loam, loam+full, kiss
-    python tools/replay.py recordings/scene3 --estimators loam --filter --out results/replay
+    python tools/replay.py recordings/scene3                         # loam, loam-lidar, kiss
+    python tools/replay.py recordings/scene3 --estimators loam-lidar --filter --out results/replay
 
 Prints each estimator's average and final drift [m and % of the distance] and final yaw
 offset against the recording's true poses; with --out, writes OUT/<estimator>.tum (the
@@ -15,15 +15,13 @@ estimated sensor poses in the first sweep's frame, as the recording's gt.tum).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import fail, interrupted, interruptible  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import fail, interrupted, interruptible
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 
 def main(argv=None) -> None:
@@ -31,7 +29,7 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("recording", type=Path, help="a --record folder (it holds meta.json and sweeps/)")
     parser.add_argument("--estimators", nargs="+", choices=[e for e in ESTIMATORS if e != "oracle"],
-                        default=["loam", "loam+full", "kiss"])
+                        default=["loam", "loam-lidar", "kiss"])
     parser.add_argument("--filter", action="store_true", help='"+F": drop the points labelled vehicle')
     parser.add_argument("--out", type=Path, default=None, help="write <estimator>.tum here")
     args = parser.parse_args(argv)

@@ -26,17 +26,14 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import LadfnError, check_numbers, fail, interruptible  # noqa: E402
-from ladfn_sumo.experiments import backends, sweep  # noqa: E402
-from ladfn_sumo.experiments.plots import comparison_figure  # noqa: E402
-from ladfn_sumo.odometry.base import ESTIMATORS  # noqa: E402
+from ladfn_sumo.errors import LadfnError, check_numbers, fail, interruptible
+from ladfn_sumo.experiments import backends, sweep
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -46,9 +43,9 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--ranges", nargs="+", type=float, default=list(sweep.RANGES))
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
-    parser.add_argument("--odometry", nargs="+", default=["loam", "loam+full"], choices=list(ESTIMATORS),
-                        help="the estimators, each on the same scenes and seeds: loam (the paper's, LIDAR-only), "
-                        "loam+gyro and loam+full (with the car's IMU), kiss (default: loam loam+full)")
+    parser.add_argument("--odometry", nargs="+", default=["loam", "loam-lidar"], choices=list(ESTIMATORS),
+                        help="the estimators, each on the same scenes and seeds: loam (with the car's IMU), "
+                        "loam-lidar (the paper's, LIDAR-only), loam-gyro, kiss (default: loam loam-lidar)")
     parser.add_argument("--jobs", type=int, default=None,
                         help="local: worker processes, one SUMO each (default 2); ray: runs in flight at once, "
                              "one CPU each (default 0: as many as the cluster's CPUs take)")
@@ -62,6 +59,10 @@ def parse(argv=None) -> argparse.Namespace:
                         help="a run configuration (YAML, as for python -m ladfn_sumo.run --config) under every "
                              "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
                              "top; the folder keeps it (settings.yaml) and refuses other settings later")
+    parser.add_argument("--reuse", type=Path, default=None, metavar="BASE",
+                        help="another sweep's --out: each run it holds with identical inputs (the same scene files, the "
+                             "same configuration as far as the run reads it — a Vanilla Stanley run reads none of "
+                             "LADFN's planner keys — and the same clean commit) is copied, not run again")
     parser.add_argument("--record", type=Path, default=None, metavar="DIR",
                         help="also record every run's sweeps, IMU and truth (docs/recordings.md) into DIR/<run folder>; "
                              "about 0.9 GB a simulated minute, the estimate is printed first (local backend only)")
@@ -77,6 +78,8 @@ def parse(argv=None) -> argparse.Namespace:
         fail(f"--jobs {args.jobs}: give at least 1 worker (ray: 0 or more)")
     if args.address and args.backend != "ray":
         fail("--address is for --backend ray; add --backend ray or drop --address")
+    if args.reuse is not None and not args.reuse.is_dir():
+        fail(f"--reuse {args.reuse}: no such folder; give a sweep's --out")
     if args.record is not None:
         if args.backend != "local":
             fail("--record: the recordings are written where the runs run; use it with --backend local")
@@ -127,6 +130,22 @@ def record_size(jobs: list) -> float:
     return sum(estimate_size(lidar, seconds[job.scenario]) for job in jobs)
 
 
+def report(out: Path, methods, ranges) -> list[dict]:
+    """OUT/summary.md and the comparison figures from OUT/results.csv; returns its rows."""
+    from ladfn_sumo.experiments.plots import comparison_figure
+
+    rows = sweep.read_csv(out / "results.csv")
+    sections = [sweep.estimators_markdown(rows)] if len(sweep.by_estimator(rows)) > 1 else []
+    for k, (estimator, subset) in enumerate(sweep.by_estimator(rows).items()):
+        summary = sweep.summarise(subset)
+        sections.append(f"## {estimator}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
+                        sweep.paired_markdown(subset))
+        figure = out / ("comparison.png" if k == 0 else f"comparison_{estimator}.png")
+        comparison_figure(figure, summary, [m for m in sweep.METHODS if m in methods], ranges)
+    (out / "summary.md").write_text("\n".join(sections))
+    return rows
+
+
 def main(argv=None) -> None:
     interruptible()
     args = parse(argv)
@@ -136,12 +155,17 @@ def main(argv=None) -> None:
     try:
         sweep.check_jobs(all_jobs)  # once, before anything runs: not a failure a run
         sweep.claim_settings(args.out, args.settings)
+        todo = sweep.pending(all_jobs, args.out)
     except LadfnError as err:
         fail(str(err))
-    todo = [job for job in all_jobs if not sweep.done(job, args.out)]
     where = f"{args.jobs} workers" if args.backend == "local" else \
         f"Ray, {args.jobs or 'as many as the cluster takes'} at a time"
-    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done, {len(todo)} to run on {where}")
+    print(f"{len(all_jobs)} runs, {len(all_jobs) - len(todo)} already done", end="")
+    if args.reuse is not None:
+        left = sweep.reuse(todo, args.out, args.reuse)
+        print(f", {len(todo) - len(left)} with identical inputs copied from {args.reuse}", end="")
+        todo = left
+    print(f", {len(todo)} to run on {where}")
     if args.record is not None:
         try:
             size = record_size(todo)
@@ -155,15 +179,7 @@ def main(argv=None) -> None:
     rows = sweep.collect(all_jobs, args.out)
     args.out.mkdir(parents=True, exist_ok=True)
     sweep.write_csv(rows, args.out / "results.csv")
-    rows = sweep.read_csv(args.out / "results.csv")
-    sections = [sweep.estimators_markdown(rows)] if len(sweep.by_estimator(rows)) > 1 else []
-    for k, (estimator, subset) in enumerate(sweep.by_estimator(rows).items()):
-        summary = sweep.summarise(subset)
-        sections.append(f"## {estimator}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
-                        sweep.paired_markdown(subset))
-        figure = args.out / ("comparison.png" if k == 0 else f"comparison_{estimator.replace('+', '_')}.png")
-        comparison_figure(figure, summary, [m for m in sweep.METHODS if m in args.methods], args.ranges)
-    (args.out / "summary.md").write_text("\n".join(sections))
+    rows = report(args.out, args.methods, args.ranges)
     print(f"{len(rows)} runs in {args.out / 'results.csv'}; this invocation took {wall / 60:.1f} min")
     print((args.out / "summary.md").read_text())
     backends.exit_on_failures(failed)

@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import sys
 from collections import defaultdict
 from pathlib import Path
 from typing import NamedTuple
@@ -43,11 +42,10 @@ from typing import NamedTuple
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT))
 
-from ladfn_sumo.errors import fail  # noqa: E402
-from ladfn_sumo.experiments.sweep import GOAL  # noqa: E402
-from ladfn_sumo.metrics import START_S  # noqa: E402
+from ladfn_sumo.errors import fail
+from ladfn_sumo.experiments.sweep import GOAL
+from ladfn_sumo.metrics import START_S
 
 BEFORE, AFTER = 5, 20  # ticks of 0.1 s around a turning tick that count as near it
 LATERAL, ACROSS = 0.3, 10  # [m/s] moving across the road above this true dY/dt; ticks around it that count
@@ -134,7 +132,7 @@ def arrival_table(sweep: Path, traces: list[Path], key) -> None:
             partner = sweep.joinpath(scene, estimator, method.replace("stanley", "ladfn"),
                                      *trace.relative_to(sweep).parts[3:])
             if partner.is_file() and _reached(trace) and _reached(partner):
-                pairs[key(scene), estimator.replace("_", "+"), method.endswith("_f")].append(arrival(trace, partner))
+                pairs[key(scene), estimator, method.endswith("_f")].append(arrival(trace, partner))
     print(f"\nFrom LADFN's arrival in its final lane (within {SETTLED:g} m of its final Y to the end, not before "
           f"{START_S:g} s), each Stanley / LADFN pair on the same input, both at the goal; medians over the pairs\n")
     print("| scene | estimator | pair | pairs | LADFN there from / run's end [s] | xy error by then, "
@@ -174,7 +172,7 @@ def main() -> None:
     runs = defaultdict(list)
     for trace in traces:
         scene, estimator, method = trace.relative_to(args.sweep).parts[:3]
-        runs[key(scene), estimator.replace("_", "+"), method].append(split(trace, args.rate))
+        runs[key(scene), estimator, method].append(split(trace, args.rate))
     print(f"yaw error after {START_S:g} s, split at |yaw rate| > {args.rate:g} deg/s "
           f"(near: {BEFORE / 10:g} s before to {AFTER / 10:g} s after such a tick); xy error [m] grown while "
           f"moving across the road (true |dY/dt| > {LATERAL:g} m/s, +-{ACROSS / 10:g} s: lane changes) and elsewhere; "

@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from ladfn_sumo.cosim import CoSimulation
-from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.geometry import invert
+from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.odometry.base import OdometryConfig, make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
 from ladfn_sumo.sensor.body import BodyConfig, PlanarMotion

@@ -10,7 +10,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, Polygon as PolygonPatch  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+from matplotlib.patches import Polygon as PolygonPatch
 
 from ladfn_sumo.simulation.vehicles import VehicleBox  # noqa: E402
 from ladfn_sumo.world.labels import Label  # noqa: E402

@@ -26,19 +26,21 @@ with held_signals():  # errors.held_signals: its initialisation must not be cut
     import open3d as o3d  # noqa: E402
 
 from ladfn_sumo.experiments.outputs import tum_text  # noqa: E402
-from ladfn_sumo.experiments.plots import draw_layout, _fill  # noqa: E402
+from ladfn_sumo.experiments.plots import _fill, draw_layout  # noqa: E402
 from ladfn_sumo.metrics import drift_over_time, path_length  # noqa: E402
 
-FILES = ("config.yaml", "gt.tum", "est.tum", "trace.csv", "trajectory.png", "drift.png", "map.ply", "timing.json",
-         "metrics.json")
+FILES = ("config.yaml", "inputs.json", "gt.tum", "est.tum", "trace.csv", "trajectory.png", "drift.png", "map.ply",
+         "timing.json", "metrics.json")
 
 
-def write_results(out: Path, result, config_text: str) -> Path:
+def write_results(out: Path, result, config_text: str, inputs: dict) -> Path:
+    """``inputs``: the run's provenance (``provenance.run_inputs``), ``inputs.json``."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}."))
     try:
         (stage / "config.yaml").write_text(config_text)
+        (stage / "inputs.json").write_text(json.dumps(inputs, indent=2, sort_keys=True) + "\n")
         (stage / "gt.tum").write_text(tum_text(result.times, result.gt))
         (stage / "est.tum").write_text(tum_text(result.times, result.est))
         write_trace(stage / "trace.csv", result.trace)

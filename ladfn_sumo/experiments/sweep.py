@@ -2,8 +2,10 @@
 
 Each run is one closed-loop experiment in its own worker process (libsumo runs one
 simulation per process) writing its own results folder; a run whose ``metrics.json``
-exists is done, so a second invocation skips it (resumable). A crashed run is retried
-once, then reported. ``results.csv`` holds a row a run; the summary gives mean +- std
+exists is done, so a second invocation skips it (resumable) — if its inputs are the job's
+(``pending``: a folder holding a run of other settings or another scene is refused). A
+variant takes the runs whose inputs are identical from a base folder instead of running
+them (``reuse``). A crashed run is retried once, then reported. ``results.csv`` holds a row a run; the summary gives mean +- std
 over seeds and the LADFN / Vanilla Stanley ratios per scene and range.
 """
 
@@ -31,7 +33,8 @@ RANGES = (45.0, 50.0, 55.0)
 METRICS = ("avg_drift_m", "final_drift_m", "yaw_offset_deg", "after_start_final_drift_m")
 COLUMNS = ("scene", "label", "method", "filter", "lidar_range_m", "seed", "odometry", "avg_drift_m", "final_drift_m",
            "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "end_reason", "duration_s",
-           "after_start_avg_drift_m", "after_start_final_drift_m", "collided_with", "world_overlaps", "ape_xy_rmse_m")
+           "after_start_avg_drift_m", "after_start_final_drift_m", "collided_with", "world_overlaps", "ape_xy_rmse_m",
+           "commit", "reused_from")  # the run's provenance (its inputs.json): the code's commit, a base it came from
 FLOATS = ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s",
           "after_start_avg_drift_m", "after_start_final_drift_m", "ape_xy_rmse_m")
 DEPARTURE = "road departure"  # the end_reason of a run that left the road
@@ -46,21 +49,24 @@ class Job:
     label: str  # one of METHODS
     lidar_range: float
     seed: int
-    odometry: str  # an estimator of odometry.base.ESTIMATORS: loam (the paper's), loam+gyro, loam+full, kiss
+    odometry: str  # an estimator of odometry.base.ESTIMATORS: loam (with the IMU), loam-lidar (the paper's), kiss
     threads: int = 0  # the worker's share of the cores for casting and pairing (0: all)
     record: str = ""  # a folder: the run's recording (--record) goes to record/<folder>; "": none
     settings: str = ""  # a run configuration's YAML under the job's own settings (``--config``); "": the defaults
+    commit: str = ""  # the driver's checkout (provenance.source_commit); "": the worker's own
 
     @property
     def folder(self) -> str:
         method, filtered = METHODS[self.label]
-        estimator = self.odometry.replace("+", "_")
-        return f"{self.scene}/{estimator}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
+        return f"{self.scene}/{self.odometry}/{method}{'_f' if filtered else ''}/r{self.lidar_range:g}/s{self.seed}"
 
 
 def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads: int = 0, record: str = "",
          settings: str = "") -> list[Job]:
-    return [Job(str(s), s.stem, label, float(r), seed, odo, threads, record, settings)
+    from ladfn_sumo.experiments.provenance import source_commit
+
+    commit = source_commit()
+    return [Job(str(s), s.stem, label, float(r), seed, odo, threads, record, settings, commit)
             for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
 
 
@@ -134,6 +140,7 @@ def check_jobs(jobs: list[Job]) -> None:
 def run_job(job: Job, out: Path) -> dict:
     """One closed-loop run into ``out / job.folder``; returns its metrics."""
     from ladfn_sumo.config import dump_config
+    from ladfn_sumo.experiments.provenance import run_inputs
     from ladfn_sumo.experiments.report import write_results
     from ladfn_sumo.loop import ClosedLoop
     from ladfn_sumo.simulation.scenario import load_scenario
@@ -143,7 +150,8 @@ def run_job(job: Job, out: Path) -> dict:
     if record is not None and record.exists():  # a recording of a run whose results were never written: redone
         shutil.rmtree(record)
     result = ClosedLoop(load_scenario(job.scenario), config, record).run()
-    write_results(out / job.folder, result, dump_config(config))
+    inputs = run_inputs(job.scenario, config.model_dump(mode="json"), job.commit or None)
+    write_results(out / job.folder, result, dump_config(config), inputs)
     return result.metrics
 
 
@@ -164,14 +172,86 @@ def done(job: Job, out: Path) -> bool:
     return (out / job.folder / "metrics.json").is_file()
 
 
+def job_inputs(job: Job, scenes: dict | None = None) -> tuple[str, str]:
+    """(scene digest, configuration digest) of the run ``job`` would make; ``scenes``
+    caches the scene digests by path."""
+    import yaml
+
+    from ladfn_sumo.config import dump_config
+    from ladfn_sumo.experiments.provenance import config_digest, scene_digest
+
+    scenes = {} if scenes is None else scenes
+    if job.scenario not in scenes:
+        scenes[job.scenario] = scene_digest(job.scenario)
+    return scenes[job.scenario], config_digest(yaml.safe_load(dump_config(job_config(job))))
+
+
+def pending(all_jobs: list[Job], out: Path) -> list[Job]:
+    """The jobs whose runs ``out`` does not hold yet. A finished run there must be the job's:
+    its configuration (config.yaml) and, where it records them (inputs.json), its scene's
+    files the same — else a LadfnError names the folder (a run of other settings, another
+    scene or an older version of the loop is never taken for this one)."""
+    import yaml
+
+    from ladfn_sumo.errors import LadfnError
+    from ladfn_sumo.experiments.provenance import config_digest
+
+    todo, wrong, scenes = [], [], {}
+    for job in all_jobs:
+        folder = out / job.folder
+        if not (folder / "metrics.json").is_file():
+            todo.append(job)
+            continue
+        scene, config = job_inputs(job, scenes)
+        held = json.loads((folder / "inputs.json").read_text()) if (folder / "inputs.json").is_file() else {}
+        made = yaml.safe_load((folder / "config.yaml").read_text()) if (folder / "config.yaml").is_file() else {}
+        if config_digest(made or {}) != config or held.get("scene", scene) != scene:
+            wrong.append(folder)
+    if wrong:
+        raise LadfnError(f"--out {out}: {wrong[0].relative_to(out)} holds a run of other settings, another scene or "
+                         f"an older version of the loop (its config.yaml, inputs.json){f', and {len(wrong) - 1} more' if len(wrong) > 1 else ''}; "
+                         "give another --out, or remove those folders to run them again")
+    return todo
+
+
+def reuse(todo: list[Job], out: Path, base: Path) -> list[Job]:
+    """Copy into ``out`` each run of ``todo`` that ``base`` holds with identical inputs — the
+    same scene files, the same configuration as far as the run reads it (a Vanilla Stanley
+    run does not read LADFN's planner keys) and the same clean commit — instead of running
+    it; returns the jobs left to run. The copy's inputs.json names where it came from."""
+    from ladfn_sumo.experiments.outputs import write_json
+    from ladfn_sumo.experiments.provenance import DIRTY
+
+    left, scenes = [], {}
+    for job in todo:
+        source = base / job.folder
+        held = json.loads((source / "inputs.json").read_text()) if (source / "inputs.json").is_file() else None
+        same = held is not None and (source / "metrics.json").is_file() and job.commit and \
+            not job.commit.endswith(DIRTY) and held.get("commit") == job.commit and \
+            (held.get("scene"), held.get("config")) == job_inputs(job, scenes)
+        if not same:
+            left.append(job)
+            continue
+        target = out / job.folder
+        staging = target.parent / f".{target.name}.reused"
+        shutil.rmtree(staging, ignore_errors=True)
+        shutil.copytree(source, staging)
+        write_json(staging / "inputs.json", {**held, "reused_from": str(source)})
+        shutil.rmtree(target, ignore_errors=True)  # a folder without metrics.json: an unfinished run
+        staging.rename(target)
+    return left
+
+
 def collect(all_jobs: list[Job], out: Path) -> list[dict]:
     rows = []
     for job in all_jobs:
         path = out / job.folder / "metrics.json"
         if path.is_file():
             m = json.loads(path.read_text())
+            inputs = out / job.folder / "inputs.json"
+            held = json.loads(inputs.read_text()) if inputs.is_file() else {}
             rows.append({**{k: m.get(k) for k in COLUMNS}, "label": job.label, "scene": job.scene,
-                         "odometry": job.odometry})
+                         "odometry": job.odometry, "commit": held.get("commit"), "reused_from": held.get("reused_from")})
     return rows
 
 

@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from numba.core import event as numba_event
 
 from ladfn_sumo.config import RunConfig
 from ladfn_sumo.control.vehicle import BicycleState, step_motion
@@ -33,7 +34,6 @@ from ladfn_sumo.loop.stages import Actuator, Decider, Estimate, Estimator
 from ladfn_sumo.simulation.scenario import Scenario
 from ladfn_sumo.simulation.vehicles import VehicleBox
 
-
 SIGNAL_WAIT = 60.0  # [s] of timeout a signalled junction on the route adds (a red phase and its queue)
 
 
@@ -43,15 +43,21 @@ class ClosedLoop:
         (``ladfn_sumo.recording``), moved into place when the run ends; None: none."""
         self.scenario = scenario
         self.config = config
-        self.sim = CoSimulation(scenario, config.run.seed, config.world, config.casting, config.lidar, config.sumo,
-                                config.body, config.imu)
-        self.estimate = Estimator(config, self.sim.timing)
-        self.act = Actuator(config, config.sumo.step_length, self.sim.timing)
-        self.planner = None
-        if config.run.method == "ladfn":
-            from ladfn_sumo.planning.planner import Planner
+        self.compiling = CompileClock()  # numba's compiles from here to the run's end (a first run only)
+        try:
+            self.sim = CoSimulation(scenario, config.run.seed, config.world, config.casting, config.lidar,
+                                    config.sumo, config.body, config.imu)
+            self.compiling.into(self.sim.timing)
+            self.estimate = Estimator(config, self.sim.timing)
+            self.act = Actuator(config, config.sumo.step_length, self.sim.timing)
+            self.planner = None
+            if config.run.method == "ladfn":
+                from ladfn_sumo.planning.planner import Planner
 
-            self.planner = Planner(config.planner)
+                self.planner = Planner(config.planner)
+        except BaseException:
+            self.compiling.close()
+            raise
         self.record, self.recording = record, None
 
     def run(self, progress=None) -> RunResult:
@@ -70,6 +76,7 @@ class ClosedLoop:
                 self.recording.finish()
             return result
         finally:
+            self.compiling.close()
             gc.unfreeze()
             self.sim.close()
             if self.recording is not None:
@@ -120,3 +127,35 @@ class ClosedLoop:
                      any(way.tls for way in sec.connections))
         timeout = (goal - s0) / 2.0 + 30.0 + SIGNAL_WAIT * lights  # a red light may hold the car
         return Route(s0, goal, lane, self.config.run.timeout or timeout)
+
+
+class CompileClock(numba_event.Listener):
+    """The seconds numba spends compiling kernels, outermost compiles only, into
+    ``timing["compile"]`` as each ends (so the per-tick stage times hold them too). Loading a
+    kernel from its cache is not a compile: only a first run on a fresh install compiles."""
+
+    def __init__(self) -> None:
+        self.timing: dict[str, float] = {"compile": 0.0}
+        self.depth, self.start = 0, 0.0
+        numba_event.register("numba:compile", self)
+        self.listening = True
+
+    def into(self, timing: dict[str, float]) -> None:
+        """From now on into ``timing`` (a run's), with what was compiled so far."""
+        timing["compile"] = timing.get("compile", 0.0) + self.timing["compile"]
+        self.timing = timing
+
+    def on_start(self, event) -> None:
+        if self.depth == 0:
+            self.start = time.perf_counter()
+        self.depth += 1
+
+    def on_end(self, event) -> None:
+        self.depth -= 1
+        if self.depth == 0:
+            self.timing["compile"] = self.timing.get("compile", 0.0) + time.perf_counter() - self.start
+
+    def close(self) -> None:
+        if self.listening:
+            numba_event.unregister("numba:compile", self)
+            self.listening = False

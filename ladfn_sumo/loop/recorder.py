@@ -164,11 +164,13 @@ class Recorder:
 
 
 def estimator_name(config: RunConfig) -> str:
-    """The estimator as odometry.base.ESTIMATORS names it: loam takes the IMU when it is on."""
+    """The estimator as odometry.base.ESTIMATORS names it: loam takes the IMU when the car has one."""
     odometry = config.odometry
-    if odometry.backend == "loam" and odometry.loam.imu != "off" and config.imu.enabled:
-        return f"loam+{odometry.loam.imu}"
-    return odometry.backend
+    if odometry.backend != "loam":
+        return odometry.backend
+    if odometry.loam.imu == "off" or not config.imu.enabled:
+        return "loam-lidar"
+    return "loam" if odometry.loam.imu == "full" else "loam-gyro"
 
 
 def yaw_rates(poses: np.ndarray, times: np.ndarray) -> np.ndarray:

@@ -23,8 +23,15 @@ from ladfn_sumo.control.stanley import StanleyController
 from ladfn_sumo.control.vehicle import BicycleState, bicycle_step, speed_command
 from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import invert, planar_pose, transform_points, yaw_of
-from ladfn_sumo.loop.route import (CURVE_ACCEL, EXIT, LATERAL_LIMIT, LanePlan, change_length, signal_says_stop,
-                                   stop_speed)
+from ladfn_sumo.loop.route import (
+    CURVE_ACCEL,
+    EXIT,
+    LATERAL_LIMIT,
+    LanePlan,
+    change_length,
+    signal_says_stop,
+    stop_speed,
+)
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
@@ -33,7 +40,6 @@ from ladfn_sumo.planning.planner import PlannerConfig
 from ladfn_sumo.sensor.lidar import Scan
 from ladfn_sumo.simulation.network import RoadSection, RouteFrame
 from ladfn_sumo.simulation.vehicles import VehicleBox
-
 
 STOP_MARGIN = 1.0  # [m] the front stops this far before a stop line
 MIN_GAP = 2.5  # [m] kept to the vehicle ahead at a standstill (SUMO's default minGap)
@@ -118,6 +124,12 @@ class Command:
     path: ArcSpline  # what Stanley tracks, world frame
     speed: float  # [m/s] the target speed this tick
     lateral_limit: float = math.inf  # [m/s^2] the steering's bound: |speed^2 tan(steer) / wheelbase| at most
+
+
+# The planner's keys the loop reads for Vanilla Stanley too (the rest only LADFN reads): a
+# Stanley run's inputs do not include them (experiments.provenance), so a variant of LADFN's
+# settings takes Vanilla Stanley's runs from its base instead of running them again.
+STANLEY_PLANNER_KEYS = ("junction_hold",)
 
 
 class Decider:

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.odometry.kiss import KissOdometry, KissSettings
 from ladfn_sumo.odometry.loam import LoamOdometry, LoamSettings
+from ladfn_sumo.odometry.names import ESTIMATORS, estimator_settings  # noqa: F401 - re-exported
 from ladfn_sumo.odometry.oracle import OracleOdometry
 from ladfn_sumo.sensor.lidar import LidarConfig
 
@@ -32,26 +33,6 @@ class OdometryConfig(BaseModel):
     threads: int = Field(0, ge=0)  # for the loam backend's pairing; 0: every core (the result is the same)
     kiss: KissSettings = KissSettings()
     loam: LoamSettings = LoamSettings()
-
-
-# The estimators compared by name (the sweep, the calibration): the overrides of OdometryConfig
-# that make each. "loam" is the paper's, LIDAR-only; "loam+gyro" and "loam+full" take the IMU.
-ESTIMATORS = {
-    "loam": {"backend": "loam", "loam": {"imu": "off"}},
-    "loam+gyro": {"backend": "loam", "loam": {"imu": "gyro"}},
-    "loam+full": {"backend": "loam", "loam": {"imu": "full"}},
-    "kiss": {"backend": "kiss"},
-    "oracle": {"backend": "oracle"},  # the true pose: what the planner and the car do, drift aside
-}
-
-
-def estimator_settings(name: str, threads: int = 0, loam: dict | None = None) -> dict:
-    """The OdometryConfig fields of estimator ``name`` (``ESTIMATORS``), with ``threads`` and
-    further ``loam`` settings on top."""
-    settings = {**ESTIMATORS[name], "threads": threads}
-    if loam:
-        settings["loam"] = {**settings.get("loam", {}), **loam}
-    return settings
 
 
 def make_odometry(config: OdometryConfig, lidar: LidarConfig, truth: Callable[[], np.ndarray] | None = None) -> Odometry:

@@ -7,7 +7,7 @@ Per sweep:
 
 1. A-LOAM features of the raw sweep (``features.py``): less-sharp edges and less-flat
    planes, one point per voxel. LeGO-LOAM's column test marks the ground; ground points
-   are planes only, never edges (``ground_edges``), and form a layer of their own.
+   are planes only, never edges, and form a layer of their own.
 2. Guess: the last pose moved by the *mean* motion of the last ``motion_window`` sweeps
    (constant velocity). With the last sweep's motion alone, each sweep's error feeds the
    next guess and the loop oscillates into divergence: measured on this simulator, ICP
@@ -17,8 +17,7 @@ Per sweep:
    Calibration (g)), so the default is the mean of the last 3.
 3. Registration (``registration.py``): the features deskewed with the guess's motion and
    aligned as a rigid cloud, then deskewed with that estimate and aligned again
-   (``deskew: rounds``), or the sweep's first and last poses estimated together
-   (``continuous``, CT-ICP). Each alignment alternates pairing — each plane feature
+   (``deskew: rounds``). Each alignment alternates pairing — each plane feature
    with the nearest plane point of its layer's map, each edge feature with the nearest
    edge point (its line: two point-to-plane rows) — and Gauss-Newton steps on those
    pairs. Ground rows move only z, roll and pitch (``ground_vertical``).
@@ -49,7 +48,15 @@ from scipy.spatial.transform import Rotation
 from ladfn_sumo.geometry import invert, voxel_pick
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.inertial import Inertial
-from ladfn_sumo.odometry.registration import ALL, TILT_HELD, VERTICAL, deskew_to_world, line_rows, plane_rows, solve_pairs
+from ladfn_sumo.odometry.registration import (
+    ALL,
+    TILT_HELD,
+    VERTICAL,
+    deskew_to_world,
+    line_rows,
+    plane_rows,
+    solve_pairs,
+)
 from ladfn_sumo.odometry.voxel_map import VoxelMap, use_threads
 from ladfn_sumo.sensor.imu import ImuSamples
 from ladfn_sumo.sensor.lidar import LidarConfig
@@ -73,8 +80,7 @@ class LoamSettings(BaseModel):
     plane_spread: float = Field(0.05, gt=0.0, lt=1.0)  # middle / largest eigenvalue for a plane (not a ring's line)
     ground_spread: float = Field(0.2, gt=0.0, lt=1.0)  # the same on the ground; narrower: a level line's normal
     max_correspondence: float = Field(1.0, gt=0.0)  # [m]
-    loss: Literal["huber", "tukey"] = "tukey"  # Huber (A-LOAM) keeps every wrong pair pulling: drifted 1.5-8 % here
-    kernel: float = Field(0.2, gt=0.0)  # [m] Tukey's width (Huber: where it turns linear) ...
+    kernel: float = Field(0.2, gt=0.0)  # [m] Tukey's width ...
     kernel_start: float = Field(2.0, gt=0.0)  # [m] ... after halving from this, first sweeps and retries
     retry_inliers: float = Field(0.9, ge=0.0, le=1.0)  # fewer rows within the kernel: align again, from wide
     pairings: int = Field(6, ge=1)  # pairing rounds per deskew round, each followed by ...
@@ -82,14 +88,11 @@ class LoamSettings(BaseModel):
     converged: float = Field(1e-4, gt=0.0)  # [m, rad] a step this small ends the steps on one set of pairs
     repair: float = Field(0.01, gt=0.0)  # [m] a pose change (or a new deskew) that moves the features less keeps the pairs
     motion_window: int = Field(3, ge=1)  # sweeps averaged into the constant-velocity guess
-    ground_edges: bool = False  # A-LOAM: ground points may be edges (no LeGO-LOAM segmentation)
     ground_vertical: bool = True  # LeGO-LOAM: ground rows move only z, roll and pitch
     # "rounds": deskewed with the guess, aligned as a rigid cloud, deskewed again with that
-    # estimate and aligned again; "continuous": the sweep's first and last poses estimated
-    # together (CT-ICP), the first held near the last sweep's end ``begin_stiffness`` firmly.
-    deskew: Literal["rounds", "continuous", "off"] = "rounds"  # "off": the points come deskewed
+    # estimate and aligned again; "off": the points come deskewed
+    deskew: Literal["rounds", "off"] = "rounds"
     deskew_rounds: int = Field(3, ge=1)  # at most (fewer when deskewing again moves no feature by ``repair``)
-    begin_stiffness: float = Field(0.01, ge=0.0)  # [1/m^2 per row]
     # the car's IMU (odometry/inertial.py): "off" the paper's LIDAR-only LOAM; "gyro" the guess's and the
     # deskew's rotation from the gyro; "full" roll and pitch also held to gravity. Without IMU samples: off
     imu: Literal["off", "gyro", "full"] = "full"
@@ -100,8 +103,7 @@ class LoamSettings(BaseModel):
     # counted as the movement it gives a feature FEATURE_RANGE away) keeps the prediction: the guess's rotation
     # (with an IMU, the gyro's) and, with "full", the position dead-reckoned with the accelerometer, as
     # LIDAR-inertial odometries predict. 0: off, the default — every floor that holds the OSM sample's empty
-    # stretches (30 does, on three routes of four) moves published figures (docs/odometry.md). Rigid alignment
-    # only (deskew rounds or off)
+    # stretches (30 does, on three routes of four) moves published figures (docs/odometry.md)
     degenerate_floor: float = Field(0.0, ge=0.0)
 
     @field_validator("imu", mode="before")
@@ -144,9 +146,8 @@ class LoamOdometry:
         rings = beam_index(points, self.lidar) if rings is None else rings
         found = features.extract(points, rings) if found is None else found
         ground = features.ground_mask(points, rings, self.lidar.columns, self.ground_rings)
-        edges = found.less_sharp if s.ground_edges else found.less_sharp[~ground[found.less_sharp]]
         clouds = {
-            "edges": Cloud.pick(points, times, edges, s.edge_voxel),
+            "edges": Cloud.pick(points, times, found.less_sharp[~ground[found.less_sharp]], s.edge_voxel),
             "surfaces": Cloud.pick(points, times, found.less_flat[~ground[found.less_flat]], s.plane_voxel),
             "ground": Cloud.pick(points, times, found.less_flat[ground[found.less_flat]], s.ground_voxel),
         }
@@ -238,9 +239,6 @@ class LoamOdometry:
         group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
         if self._tilt_held():  # the IMU holds roll and pitch: the rows move yaw and translation (ground: z)
             group = {name: TILT_HELD[g] for name, g in group.items()}
-        continuous = s.deskew == "continuous"
-        # Rotations act over ~10 m lever arms; a negative stiffness: the first pose is held.
-        stiffness = np.array([100.0 * s.begin_stiffness, s.begin_stiffness]) if continuous else np.full(2, -1.0)
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
             motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's
@@ -251,15 +249,12 @@ class LoamOdometry:
             for kernel in kernels if round_ == 0 else kernels[-1:]:
                 for attempt in range(s.pairings):
                     self.counts["pairings"] += 1
-                    if continuous:
-                        motion = self._deskew(twist(invert(begin) @ end))
                     # A new deskew moves the features by millimetres: the last pairs hold.
-                    src, foot, normal, tau, groups, ids = self._pairs(clouds, motion, end, max(s.max_correspondence, kernel),
-                                                                      group, ids if attempt == 0 else None)
+                    src, foot, normal, groups, ids = self._pairs(clouds, motion, end, max(s.max_correspondence, kernel),
+                                                                 group, ids if attempt == 0 else None)
                     inliers = float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel)) if len(src) else 0.0
-                    new_begin, new_end, degenerate = solve_pairs(
-                        src, foot, normal, tau, groups, begin, end, previous, s.loss == "tukey", kernel, s.steps,
-                        s.converged, stiffness, 0.0 if continuous else s.degenerate_floor, FEATURE_RANGE)
+                    new_begin, new_end, degenerate = solve_pairs(src, foot, normal, groups, begin, end, kernel, s.steps,
+                                                                 s.converged, s.degenerate_floor, FEATURE_RANGE)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
                     if _moves(twist(change)) < s.repair:
@@ -274,15 +269,15 @@ class LoamOdometry:
         return motion if self._gyro is None else np.r_[motion[:3], self._gyro]
 
     def _pairs(self, clouds, motion, pose, reach, group, ids=None):
-        """Rows (point, foot, normal, firing time, group) of every feature paired with its
-        layer's map, and the pairs (map point ids per layer); ``ids``: pairs to keep."""
+        """Rows (point, foot, normal, group) of every feature paired with its layer's map,
+        and the pairs (map point ids per layer); ``ids``: pairs to keep."""
         rows, paired = [], {}
         for name, layer in self.maps.items():
             world = clouds[name].placed(motion, pose)
             paired[name] = layer.pair(world, reach, self.sweeps) if ids is None else ids[name]
             make = line_rows if layer.lines else plane_rows
-            src, foot, normal, tau = make(world, clouds[name].times, paired[name], layer.flat_points(), layer.flat_axis())
-            rows.append((src, foot, normal, tau, np.full(len(src), group[name], dtype=np.int64)))
+            src, foot, normal = make(world, paired[name], layer.flat_points(), layer.flat_axis())
+            rows.append((src, foot, normal, np.full(len(src), group[name], dtype=np.int64)))
         return *(np.concatenate(column) for column in zip(*rows)), paired
 
 

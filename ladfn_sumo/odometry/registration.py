@@ -58,26 +58,26 @@ def deskew_to_world(points, times, rotvec, trans, pose):
 
 
 @njit(cache=True)
-def plane_rows(world, times, ids, map_points, map_axis):
-    """(point, foot, normal, firing time) of each paired plane feature (``ids`` >= 0)."""
+def plane_rows(world, ids, map_points, map_axis):
+    """(point, foot, normal) of each paired plane feature (``ids`` >= 0)."""
     n = 0
     for k in range(len(ids)):
         n += ids[k] >= 0
-    src, foot, normal, tau = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3)), np.empty(n)
+    src, foot, normal = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
     j = 0
     for k in range(len(ids)):
         if ids[k] >= 0:
-            src[j], foot[j], normal[j], tau[j] = world[k], map_points[ids[k]], map_axis[ids[k]], times[k]
+            src[j], foot[j], normal[j] = world[k], map_points[ids[k]], map_axis[ids[k]]
             j += 1
-    return src, foot, normal, tau
+    return src, foot, normal
 
 
 @njit(cache=True)
-def line_rows(world, times, ids, map_points, map_axis):
-    """Two rows (point, foot, normal, firing time) per paired edge feature: its distance
-    to the line through the map point along the map point's direction."""
+def line_rows(world, ids, map_points, map_axis):
+    """Two rows (point, foot, normal) per paired edge feature: its distance to the line
+    through the map point along the map point's direction."""
     m = 2 * len(ids)
-    src, foot, normal, tau = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3)), np.empty(m)
+    src, foot, normal = np.empty((m, 3)), np.empty((m, 3)), np.empty((m, 3))
     j = 0
     for k in range(len(ids)):
         if ids[k] < 0:
@@ -88,49 +88,40 @@ def line_rows(world, times, ids, map_points, map_axis):
         if length < 1e-9:
             continue
         n1 /= length
-        src[j], foot[j], normal[j], tau[j] = p, q, n1, times[k]
-        src[j + 1], foot[j + 1], normal[j + 1], tau[j + 1] = p, q, np.cross(a, n1), times[k]
+        src[j], foot[j], normal[j] = p, q, n1
+        src[j + 1], foot[j + 1], normal[j + 1] = p, q, np.cross(a, n1)
         j += 2
-    return src[:j], foot[:j], normal[:j], tau[:j]
+    return src[:j], foot[:j], normal[:j]
 
 
 @njit(cache=True)
-def _weight(r, k, tukey):
-    """IRLS weight of residual r: Tukey's biweight (0 beyond k) or Huber (linear beyond k)."""
-    if tukey:
-        if abs(r) >= k:
-            return 0.0
-        u = 1.0 - (r / k) ** 2
-        return u * u
-    return 1.0 if abs(r) <= k else k / abs(r)
+def _weight(r, k):
+    """IRLS weight of residual r: Tukey's biweight, 0 beyond k (Huber's, A-LOAM's, keeps
+    every wrong pair pulling: it drifted 1.5-8 % of distance here, docs/odometry.md)."""
+    if abs(r) >= k:
+        return 0.0
+    u = 1.0 - (r / k) ** 2
+    return u * u
 
 
 @njit(cache=True)
-def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness, floor, lever):
-    """One robust Gauss-Newton step, zeros when singular: 12 unknowns, the rotation and
-    translation (about ``centre``) of the sweep's first and of its last pose. A feature
-    fired at fraction tau of the sweep sits on the interpolation between them, so it moves
-    by (1 - tau) of a change of the first and tau of the last (CT-ICP, Dellenbach et al.,
-    ICRA 2022). A prior, ``stiffness`` (rotation, translation) per row, holds the first
-    pose near the last sweep's end, from which it is ``begin_error`` away. With a negative
-    ``stiffness`` the first pose is held and the deskewed sweep moves with the last pose
-    as a rigid cloud (``tau`` unused). A degree of freedom that no row may move stays put.
+def _step(src, foot, normal, group, centre, k, floor, lever):
+    """One robust Gauss-Newton step of the deskewed sweep as a rigid cloud, zeros when
+    singular: the rotation and translation (about ``centre``) of its pose. A degree of
+    freedom that no row may move stays put.
 
-    Also returns, for the rigid case, the projector onto the step's degenerate directions
-    (LOAM's degeneracy test, Zhang, Kaess & Singh, ICRA 2016): the eigenvectors of the
-    normal matrix, over the degrees of freedom the rows move, whose eigenvalue is below
-    ``floor`` (a rotation counted at ``lever``: ``_degenerate``), along which the step is
-    taken out so the pose keeps its guess there; and each translation no row moves.
-    ``floor`` 0: no test (zeros)."""
-    free = stiffness[0] >= 0.0
-    hbb, hbe, hee = np.zeros((6, 6)), np.zeros((6, 6)), np.zeros((6, 6))
-    gb, ge = np.zeros(6), np.zeros(6)
+    Also returns the projector onto the step's degenerate directions (LOAM's degeneracy
+    test, Zhang, Kaess & Singh, ICRA 2016): the eigenvectors of the normal matrix, over
+    the degrees of freedom the rows move, whose eigenvalue is below ``floor`` (a rotation
+    counted at ``lever``: ``_degenerate``), along which the step is taken out so the pose
+    keeps its guess there; and each translation no row moves. ``floor`` 0: no test (zeros)."""
+    hee, ge = np.zeros((6, 6)), np.zeros(6)
     jac = np.empty(6)
     rows = 0
     for i in range(len(src)):
         n = normal[i]
         r = n[0] * (src[i, 0] - foot[i, 0]) + n[1] * (src[i, 1] - foot[i, 1]) + n[2] * (src[i, 2] - foot[i, 2])
-        w = _weight(r, k, tukey)
+        w = _weight(r, k)
         if w == 0.0:
             continue
         rows += 1
@@ -139,63 +130,35 @@ def _step(src, foot, normal, tau, group, centre, tukey, k, begin_error, stiffnes
         jac[3], jac[4], jac[5] = n[0], n[1], n[2]
         for a in range(6):
             jac[a] *= _MASKS[group[i], a]
-        if not free:
-            for a in range(6):
-                ge[a] += w * r * jac[a]
-                for c in range(a, 6):
-                    hee[a, c] += w * jac[a] * jac[c]
-            continue
-        t = tau[i]
-        wb, we = w * (1.0 - t), w * t
         for a in range(6):
-            ge[a] += we * r * jac[a]
-            gb[a] += wb * r * jac[a]
+            ge[a] += w * r * jac[a]
             for c in range(a, 6):
-                product = jac[a] * jac[c]
-                hee[a, c] += we * t * product
-                hbe[a, c] += wb * t * product
-                hbb[a, c] += wb * (1.0 - t) * product
+                hee[a, c] += w * jac[a] * jac[c]
     degenerate = np.zeros((6, 6))
+    step = np.zeros(6)
     if rows < 10:
-        if floor > 0.0 and not free:
+        if floor > 0.0:
             for a in range(3, 6):
                 degenerate[a, a] = 1.0
-        return np.zeros(12), degenerate
-    for a in range(6):
-        for c in range(a):
-            hee[a, c], hbb[a, c] = hee[c, a], hbb[c, a]
-        for c in range(a):
-            hbe[a, c] = hbe[c, a]
-    if not free:
-        moved = np.zeros(6, dtype=np.bool_)
-        for a in range(6):
-            moved[a] = hee[a, a] != 0.0
-            if not moved[a]:
-                hee[a, a] = 1.0
-        step = np.zeros(12)
-        if np.linalg.matrix_rank(hee) == 6:
-            step[6:] = -np.linalg.solve(hee, ge)
-        if floor > 0.0:
-            degenerate = _degenerate(hee, moved, floor, lever)
-            if degenerate.any():
-                step[6:] -= degenerate @ step[6:]
-            for a in range(3, 6):
-                if not moved[a]:
-                    degenerate[a, a] = 1.0
         return step, degenerate
-    h, g = np.zeros((12, 12)), np.zeros(12)
-    h[:6, :6], h[:6, 6:], h[6:, :6], h[6:, 6:] = hbb, hbe, hbe.T, hee
-    g[:6], g[6:] = gb, ge
+    moved = np.zeros(6, dtype=np.bool_)
     for a in range(6):
-        prior = (stiffness[0] if a < 3 else stiffness[1]) * rows
-        h[a, a] += prior
-        g[a] += prior * begin_error[a]
-    for a in range(12):
-        if h[a, a] == 0.0:
-            h[a, a] = 1.0
-    if np.linalg.matrix_rank(h) < 12:
-        return np.zeros(12), degenerate
-    return -np.linalg.solve(h, g), degenerate
+        for c in range(a):
+            hee[a, c] = hee[c, a]
+    for a in range(6):
+        moved[a] = hee[a, a] != 0.0
+        if not moved[a]:
+            hee[a, a] = 1.0
+    if np.linalg.matrix_rank(hee) == 6:
+        step[:] = -np.linalg.solve(hee, ge)
+    if floor > 0.0:
+        degenerate = _degenerate(hee, moved, floor, lever)
+        if degenerate.any():
+            step -= degenerate @ step
+        for a in range(3, 6):
+            if not moved[a]:
+                degenerate[a, a] = 1.0
+    return step, degenerate
 
 
 @njit(cache=True)
@@ -247,43 +210,23 @@ def _about(rot, shift, centre, pose):
 
 
 @njit(cache=True)
-def solve_pairs(src, foot, normal, tau, group, begin, end, previous, tukey, k, steps, converged, stiffness, floor=0.0,
-                lever=20.0):
-    """Gauss-Newton on fixed pairs for the sweep's first and last poses, ``begin`` and
-    ``end`` (4x4), from which the features in ``src`` were placed: up to ``steps`` robust
-    steps, until one is below ``converged`` [m, rad]; each moves every feature as the
-    interpolation between the two poses does. ``previous``: the last sweep's end, which
-    the first pose is held near. Returns the new first and last poses and the last
-    step's degenerate projector (``_step``: ``floor`` and ``lever``)."""
+def solve_pairs(src, foot, normal, group, begin, end, k, steps, converged, floor=0.0, lever=20.0):
+    """Gauss-Newton on fixed pairs for the sweep's last pose ``end`` (4x4), with which the
+    deskewed features in ``src`` were placed: up to ``steps`` robust steps, until one is
+    below ``converged`` [m, rad]. The sweep's first pose ``begin`` is held; it is
+    re-expressed about the centre with each step, as the poses were when the estimator's
+    figures were published (to the last bit). Returns both poses and the last step's
+    degenerate projector (``_step``: ``floor`` and ``lever``)."""
     points = src.copy()
     centre = end[:3, 3].copy()
     degenerate = np.zeros((6, 6))
+    held, still = np.eye(3), np.zeros(3)
     for _ in range(steps):
-        begin_error = _twist_between(previous, begin, centre)
-        d, degenerate = _step(points, foot, normal, tau, group, centre, tukey, k, begin_error, stiffness, floor, lever)
-        for i in range(len(points)):  # p <- c + R(w_i) (p - c) + v_i, (w_i, v_i) interpolated
-            t = tau[i] if stiffness[0] >= 0.0 else 1.0
-            u = 1.0 - t
-            _move(points[i], centre, u * d[0] + t * d[6], u * d[1] + t * d[7], u * d[2] + t * d[8],
-                  u * d[3] + t * d[9], u * d[4] + t * d[10], u * d[5] + t * d[11])
-        begin = _about(rotation(d[0:3]), d[3:6], centre, begin)
-        end = _about(rotation(d[6:9]), d[9:12], centre, end)
+        d, degenerate = _step(points, foot, normal, group, centre, k, floor, lever)
+        for i in range(len(points)):
+            _move(points[i], centre, d[0], d[1], d[2], d[3], d[4], d[5])
+        begin = _about(held, still, centre, begin)
+        end = _about(rotation(d[0:3]), d[3:6], centre, end)
         if np.abs(d).max() < converged:
             break
     return begin, end, degenerate
-
-
-@njit(cache=True)
-def _twist_between(reference, pose, centre):
-    """(rotation vector, translation) taking ``reference`` to ``pose`` as a left
-    perturbation about ``centre``: pose = [exp(w), v] about centre applied to reference."""
-    rot = np.ascontiguousarray(pose[:3, :3]) @ np.ascontiguousarray(reference[:3, :3].T)
-    angle = np.arccos(min(1.0, max(-1.0, 0.5 * (rot[0, 0] + rot[1, 1] + rot[2, 2] - 1.0))))
-    w = np.zeros(3)
-    if angle > 1e-12:
-        scale = angle / (2.0 * np.sin(angle))
-        w[0], w[1], w[2] = scale * (rot[2, 1] - rot[1, 2]), scale * (rot[0, 2] - rot[2, 0]), scale * (rot[1, 0] - rot[0, 1])
-    v = pose[:3, 3] - centre - rot @ (reference[:3, 3] - centre)
-    out = np.empty(6)
-    out[:3], out[3:] = w, v
-    return out

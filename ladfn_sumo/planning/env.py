@@ -43,11 +43,12 @@ from highway_env.road.lane import StraightLane
 from highway_env.road.road import Road, RoadNetwork
 from highway_env.vehicle.kinematics import Vehicle
 
-from ladfn_sumo.planning import mdp
 from ladfn_sumo.geometry import boxes_overlap
+from ladfn_sumo.planning import mdp
 from ladfn_sumo.planning.mdp import Dynamics, PlannerState
 from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 from ladfn_sumo.simulation.vehicles import SIZES
+
 
 class StateObservation(ObservationType):
     def __init__(self, env: "WaypointEnv", slots: int = 2, **kwargs) -> None:

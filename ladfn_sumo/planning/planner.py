@@ -18,19 +18,18 @@ from __future__ import annotations
 
 import json
 import zipfile
-from pathlib import Path
-
-import numpy as np
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Literal
 
+import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from ladfn_sumo.errors import ConfigError, held_signals
 from ladfn_sumo.planning import mdp
-from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 from ladfn_sumo.planning.evaluate import act, greedy_action, keep_lane_action
 from ladfn_sumo.planning.mdp import Dynamics, PlannerState
+from ladfn_sumo.planning.observation import EPISODE_STEPS, encode, observation_size
 
 DEFAULT_MODEL = Path(__file__).resolve().parent / "models" / "ladfn_ppo.zip"  # the vehicle MDP's
 PAPER_MODEL = DEFAULT_MODEL.with_name("ladfn_ppo_paper.zip")  # the paper MDP's

@@ -35,6 +35,7 @@ from ladfn_sumo.geometry import Polyline
 from ladfn_sumo.scenes import authoring
 from ladfn_sumo.scenes.authoring import GOAL_MARGIN, Traffic
 from ladfn_sumo.scenes.road import building_poly, centre_line, write_road
+
 CRUISE = 8.0  # [m/s] the ego's, and the accompanying vans'
 LEAD_IN = 30.0  # [m] of road before the ego's start (room for traffic behind it)
 

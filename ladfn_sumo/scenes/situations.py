@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 
 from ladfn_sumo.geometry import Polyline
-from ladfn_sumo.scenes.road import LANE_WIDTH, building_poly, centre_line, write_road
 from ladfn_sumo.scenes import authoring
 from ladfn_sumo.scenes.authoring import GOAL_MARGIN, Traffic
+from ladfn_sumo.scenes.road import LANE_WIDTH, building_poly, centre_line, write_road
 
 CRUISE = 8.0  # [m/s] the ego's
 LANE_CHANGERS = 0.35  # share of vehicles that change lanes (when not in the rightmost lane)

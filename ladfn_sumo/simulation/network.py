@@ -13,8 +13,8 @@ import numpy as np
 import shapely
 import shapely.prepared
 import sumolib
-from shapely.geometry import Point, Polygon
 from numba import njit
+from shapely.geometry import Point, Polygon
 
 from ladfn_sumo.errors import ScenarioError
 from ladfn_sumo.geometry import Polyline

@@ -10,7 +10,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-
 # The shipped scenes' vehicle types, one table for the scenario writer and the planner's
 # MDP: SUMO vClass, length, width, height [m].
 SIZES = {"car": ("passenger", 4.5, 1.8, 1.5), "van": ("delivery", 5.8, 2.1, 2.6)}

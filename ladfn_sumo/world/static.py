@@ -52,8 +52,16 @@ from ladfn_sumo.simulation.scenario import parse_xml
 from ladfn_sumo.world import meshes
 from ladfn_sumo.world.dressing import dress
 from ladfn_sumo.world.labels import Label
-from ladfn_sumo.world.parts import (Layout, Overlap, SceneBuilder, StaticScene, add_building, add_pole, add_tree,
-                                    fill_with_trees)
+from ladfn_sumo.world.parts import (
+    Layout,
+    Overlap,
+    SceneBuilder,
+    StaticScene,
+    add_building,
+    add_pole,
+    add_tree,
+    fill_with_trees,
+)
 
 log = logging.getLogger(__name__)
 MIN_OVERLAP = 0.01  # [m^2] smaller overlaps of a polygon with the road are drawing noise

@@ -12,8 +12,8 @@ import sumolib
 
 from ladfn_sumo.experiments import benchmark
 from ladfn_sumo.scenes import situations
-from ladfn_sumo.scenes.road import netconvert
 from ladfn_sumo.scenes.authoring import LENGTHS
+from ladfn_sumo.scenes.road import netconvert
 from ladfn_sumo.simulation.scenario import load_scenario
 
 

@@ -10,7 +10,6 @@ import sys
 import xml.etree.ElementTree as ET
 
 import pytest
-
 from conftest import ROOT, routes, straight_network, write_sumocfg
 
 VAN = ('<vehicle id="van" type="van" route="r" depart="0" departPos="45" departLane="2" departSpeed="8" '

@@ -104,7 +104,7 @@ def test_quick_is_two_cells_of_one_short_scene_with_loam():
 
     quick = regime_map.parse(["--quick"])
     assert (quick.bands, quick.traffic, quick.scenes, quick.estimators, quick.run) == (
-        [(22.0, 24.0)], ["none", "between"], 1, ["loam"], (60.0, 60.0))
+        [(22.0, 24.0)], ["none", "between"], 1, ["loam-lidar"], (60.0, 60.0))
     default = regime_map.parse([])
     assert default.run == regime.RUN and len(default.bands) == len(regime.BANDS) and default.scenes == 8
     assert default.worlds == ["rules"]

@@ -11,8 +11,8 @@ import sys
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, routes, straight_network, write_sumocfg
+
 from ladfn_sumo.errors import ConfigError, LadfnError
 from ladfn_sumo.experiments import sweep
 from ladfn_sumo.experiments.plots import comparison_figure
@@ -84,12 +84,12 @@ def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
     with open(out / "results.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert {r["label"] for r in rows} == {"Vanilla Stanley + F", "LADFN + F"}
-    assert {r["odometry"] for r in rows} == {"loam", "loam+full"}  # the paper's, LIDAR-only, and with the IMU
+    assert {r["odometry"] for r in rows} == {"loam", "loam-lidar"}  # with the IMU, and the paper's, LIDAR-only
     assert all(r["end_reason"] == "goal" for r in rows)
     summary = (out / "summary.md").read_text()
-    assert "| loam | +F | 1 |" in summary and "| loam+full | +F | 1 |" in summary and "## loam+full" in summary
-    assert (out / "comparison.png").is_file() and (out / "comparison_loam_full.png").is_file()
-    assert (out / "tiny" / "loam_full").is_dir() and "Stanley / LADFN" in summary
+    assert "| loam | +F | 1 |" in summary and "| loam-lidar | +F | 1 |" in summary and "## loam-lidar" in summary
+    assert (out / "comparison.png").is_file() and (out / "comparison_loam-lidar.png").is_file()
+    assert (out / "tiny" / "loam-lidar").is_dir() and "Stanley / LADFN" in summary
     stamps = {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
     second = subprocess.run(command, capture_output=True, text=True)
     assert second.returncode == 0 and "4 runs, 4 already done, 0 to run" in second.stdout
@@ -202,12 +202,12 @@ def test_a_sweeps_settings_lie_under_each_runs_own(tmp_path):
     (tmp_path / "variant.yaml").write_text("# a variant\nplanner: {start_hold: 0.0}\nrun: {method: stanley, seed: 9}\n"
                                            "odometry: {loam: {degenerate_floor: 30, imu: off}}\n")
     settings = sweep.read_settings(tmp_path / "variant.yaml")
-    job = sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam+full", settings=settings)
+    job = sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam", settings=settings)
     config = sweep.job_config(job)
     assert config.planner.start_hold == 0.0 and config.odometry.loam.degenerate_floor == 30
     assert config.odometry.loam.imu == "full" and config.run.method == "ladfn" and config.run.filter
     assert config.run.seed == 2 and config.lidar.range == 50.0
-    default = sweep.job_config(sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam+full"))
+    default = sweep.job_config(sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam"))
     assert default.planner.start_hold == 4.0 and default.odometry.loam.degenerate_floor == 0
     assert sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam", settings=settings).folder == \
         sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam").folder  # the folder keeps the settings, not the name

@@ -7,7 +7,6 @@ import subprocess
 import sys
 
 import numpy as np
-
 from conftest import ROOT
 
 N = 300  # ticks of 0.1 s: 30 s
@@ -43,15 +42,15 @@ def test_the_error_a_turn_makes_is_counted_near_it_and_drift_elsewhere(tmp_path)
     errors = 0.002 * np.arange(N)
     errors[105:] += 0.5
     y, xy = _lane_change()
-    _trace(tmp_path / "sweep" / "sceneX" / "loam" / "ladfn" / "r45" / "s0" / "trace.csv", rates, errors, y, xy)
-    _trace(tmp_path / "sweep" / "sceneX" / "loam" / "stanley" / "r45" / "s0" / "trace.csv", np.zeros(N),
+    _trace(tmp_path / "sweep" / "sceneX" / "loam-lidar" / "ladfn" / "r45" / "s0" / "trace.csv", rates, errors, y, xy)
+    _trace(tmp_path / "sweep" / "sceneX" / "loam-lidar" / "stanley" / "r45" / "s0" / "trace.csv", np.zeros(N),
            0.002 * np.arange(N))
-    _trace(tmp_path / "sweep" / "sceneX" / "loam_full" / "ladfn" / "r45" / "s0" / "trace.csv", rates,
+    _trace(tmp_path / "sweep" / "sceneX" / "loam" / "ladfn" / "r45" / "s0" / "trace.csv", rates,
            0.002 * np.arange(N))  # the same turn with the IMU: it costs nothing
     done = _run(tmp_path / "sweep")
     assert done.returncode == 0, done.stderr
     rows = {line.split("|")[3].strip(): [c.strip() for c in line.split("|")[4:-1]]
-            for line in done.stdout.splitlines() if line.startswith("| sceneX | loam |")}
+            for line in done.stdout.splitlines() if line.startswith("| sceneX | loam-lidar |")}
     # 261 changes from 4 s on; near the turn (9.5-13 s) 36 of them: 36 x 0.002 + the turn's 0.5; elsewhere 225 x 0.002.
     # Across the road: ticks 199-239 move faster than 0.3 m/s, +-1 s around them is 61 changes: 0.2 m + 61 mm;
     # elsewhere 200 x 1 mm; 61 of 261 is 23 % of the time; per second 261 mm in 6.1 s and 200 mm in 20 s;
@@ -60,7 +59,7 @@ def test_the_error_a_turn_makes_is_counted_near_it_and_drift_elsewhere(tmp_path)
                              "3.5 / 3.5"]
     assert rows["stanley"] == ["1", "0.000", "0.522", "0 %", "0.598", "0.0000", "0.2610", "0 %", "- / 10.00",
                                "0.0 / 0.0"]
-    with_imu = next(line for line in done.stdout.splitlines() if line.startswith("| sceneX | loam+full | ladfn |"))
+    with_imu = next(line for line in done.stdout.splitlines() if line.startswith("| sceneX | loam | ladfn |"))
     assert [c.strip() for c in with_imu.split("|")[4:-1]] == ["1", "0.072", "0.450", "14 %", "0.598", "0.0000",
                                                               "0.2610", "0 %", "- / 10.00", "0.0 / 0.0"]
 

@@ -11,8 +11,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, sumo_tool
+
 from ladfn_sumo.loop.route import LATERAL_LIMIT, LanePlan, Route, signal_says_stop
 from ladfn_sumo.run import main as run_main
 from ladfn_sumo.simulation.network import load_network, route_frame
@@ -148,9 +148,9 @@ def test_ladfn_hands_back_before_a_junction_from_its_own_lane_and_waits_there_fo
     # route's lanes early enough that the move across begins ahead of it, and a van beside it in the left lane
     # holds it back before the move, as a lane change the route plans is held (REJOIN)
     from ladfn_sumo.config import load_config
+    from ladfn_sumo.control.vehicle import BicycleState
     from ladfn_sumo.loop.route import change_length, stop_speed
     from ladfn_sumo.loop.stages import REJOIN, Decider, Estimate
-    from ladfn_sumo.control.vehicle import BicycleState
     from ladfn_sumo.planning.planner import Planner
     from ladfn_sumo.simulation.vehicles import VehicleBox
 

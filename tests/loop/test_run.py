@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, routes, straight_network, write_sumocfg
+
 from ladfn_sumo.experiments.outputs import read_tum
 from ladfn_sumo.experiments.report import FILES
 from ladfn_sumo.run import main as run_main
@@ -50,7 +50,7 @@ def test_a_short_run_writes_every_file_with_sane_metrics(short_scene, tmp_path, 
     assert m["end_reason"] == "goal" and not m["collision"]
     assert 38.0 < m["distance_m"] < 50.0
     assert 0.0 <= m["avg_drift_m"] < 1.0 and 0.0 <= m["final_drift_m"] < 1.5
-    assert m["method"] == method and m["odometry"] == "loam+full" and m["lidar_range_m"] == 45.0  # a car has an IMU
+    assert m["method"] == method and m["odometry"] == "loam" and m["lidar_range_m"] == 45.0  # a car has an IMU
     times, gt = read_tum(out / "gt.tum")
     _, est = read_tum(out / "est.tum")
     assert len(times) == len(est) == m["ticks"]
@@ -170,39 +170,46 @@ INTERRUPTS = 20  # the CLI's status after Ctrl-C / SIGTERM must not depend on wh
 
 
 def test_an_interrupted_run_exits_130_in_one_line_every_time_under_load_and_leaves_the_earlier_result(tmp_path):
-    """Twenty interrupts, SIGINT and SIGTERM in turn, at seeded moments 0-4 s after the handlers are
-    in place — the imports, the world, SUMO's start and the first ticks — with two busy processes
-    beside: every one ends with status 130 and one line, no staging folder, the earlier result kept.
-    (An interrupt landing in an import once ended the run as death by SIGINT: errors.interrupted.)"""
+    """Twenty interrupts, SIGINT and SIGTERM, at seeded moments 0-4 s after the handlers are in
+    place — the imports, the world, SUMO's start and the first ticks — two runs at a time beside
+    a busy process: every one ends with status 130 and one line, no staging folder, the earlier
+    result kept. (An interrupt landing in an import once ended the run as death by SIGINT:
+    errors.interrupted.)"""
+    from concurrent.futures import ThreadPoolExecutor
+
     straight_network(tmp_path, length=420.0)
     routes(tmp_path, "", run_length=350.0)  # about 45 s to drive: still running when interrupted
     scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")
-    out = tmp_path / "results" / "kept"
-    out.mkdir(parents=True)
-    (out / "metrics.json").write_text('{"earlier": true}')
+    outs = [tmp_path / "results" / name for name in ("kept_a", "kept_b")]
+    for out in outs:
+        out.mkdir(parents=True)
+        (out / "metrics.json").write_text('{"earlier": true}')
     delays = np.random.default_rng(0).uniform(0.0, 4.0, INTERRUPTS)
-    load = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+
+    def interrupt(out, signum, delay: float) -> tuple:
+        run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--out", str(out), "--overwrite",
+                                "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT)
+        _wait_for_handler(run, signal.SIGTERM)
+        time.sleep(delay)
+        alive = run.poll() is None
+        run.send_signal(signum)
+        _, stderr = run.communicate(timeout=60)
+        return signum.name, round(float(delay), 2), alive, run.returncode, stderr.strip()
+
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
     seen = []
     try:
-        for k, delay in enumerate(delays):
-            signum = (signal.SIGINT, signal.SIGTERM)[k % 2]
-            run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(scene), "--out", str(out),
-                                    "--overwrite", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                   text=True, cwd=ROOT)
-            _wait_for_handler(run, signal.SIGTERM)
-            time.sleep(delay)
-            assert run.poll() is None, run.communicate()
-            run.send_signal(signum)
-            _, stderr = run.communicate(timeout=60)
-            seen.append((signum.name, round(float(delay), 2), run.returncode, stderr.strip()))
+        with ThreadPoolExecutor(2) as pool:
+            for k in range(0, INTERRUPTS, 2):
+                seen += pool.map(interrupt, outs, (signal.SIGINT, signal.SIGTERM), delays[k:k + 2])
     finally:
-        for busy in load:
-            busy.kill()
-    wrong = [s for s in seen if s[2] != 130 or not s[3].startswith("interrupted:") or "\n" in s[3]]
+        busy.kill()
+    wrong = [s for s in seen if not s[2] or s[3] != 130 or not s[4].startswith("interrupted:") or "\n" in s[4]]
     assert not wrong, wrong
-    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["kept"], "a staging folder was left"
-    assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]
-    assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
+    assert sorted(p.name for p in (tmp_path / "results").iterdir()) == ["kept_a", "kept_b"], "a staging folder was left"
+    for out in outs:
+        assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]
+        assert json.loads((out / "metrics.json").read_text()) == {"earlier": True}
 
 
 def _wait_for_handler(process: subprocess.Popen, signum: int, timeout: float = 30.0) -> None:
@@ -241,7 +248,7 @@ def test_a_flag_on_top_of_a_config_file_keeps_the_files_other_keys_of_that_secti
     from ladfn_sumo.odometry.base import estimator_settings
 
     (tmp_path / "f.yaml").write_text("odometry: {loam: {degenerate_floor: 30, imu: off}}\nlidar: {range: 50}\n")
-    config = load_config(tmp_path / "f.yaml", {"odometry": estimator_settings("loam+full"), "lidar": {"noise_std": 0.0}})
+    config = load_config(tmp_path / "f.yaml", {"odometry": estimator_settings("loam"), "lidar": {"noise_std": 0.0}})
     assert config.odometry.loam.degenerate_floor == 30 and config.odometry.loam.imu == "full"
     assert config.lidar.range == 50 and config.lidar.noise_std == 0.0
 

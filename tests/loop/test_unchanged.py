@@ -7,8 +7,8 @@ from __future__ import annotations
 from dataclasses import replace
 
 import pytest
-
 from conftest import ROOT
+
 from ladfn_sumo.config import load_config
 from ladfn_sumo.loop import ClosedLoop
 from ladfn_sumo.simulation.scenario import load_scenario

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import ROOT, routes, straight_network, write_sumocfg
+
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.experiments.calibration import drive_open_loop
-from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.geometry import transform_points
+from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.base import OdometryConfig
 from ladfn_sumo.odometry.filtering import drop_vehicles

@@ -204,16 +204,15 @@ def _corridor_rows(shift: np.ndarray):
     ground = np.c_[rng.uniform(-20, 20, 300), rng.uniform(-5, 5, 300), np.zeros(300)]
     foot = np.r_[walls, ground, [[10.0, 0.0, 1.0]]]
     normal = np.r_[np.tile([0.0, 1.0, 0.0], (400, 1)), np.tile([0.0, 0.0, 1.0], (300, 1)), [[1.0, 0.0, 0.0]]]
-    return foot + shift, foot, normal, np.ones(len(foot)), np.zeros(len(foot), dtype=np.int64)
+    return foot + shift, foot, normal, np.zeros(len(foot), dtype=np.int64)
 
 
 def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
     from ladfn_sumo.odometry.registration import solve_pairs
 
     shift = np.array([0.2, 0.1, 0.05])
-    src, foot, normal, tau, group = _corridor_rows(shift)
-    held = np.full(2, -1.0)  # rigid: the first pose held
-    args = (src, foot, normal, tau, group, np.eye(4), np.eye(4), np.eye(4), False, 1.0, 20, 1e-10, held)
+    src, foot, normal, group = _corridor_rows(shift)
+    args = (src, foot, normal, group, np.eye(4), np.eye(4), 1.0, 20, 1e-10)
     _, free, none = solve_pairs(*args)  # no floor: the one row facing x is enough to move x
     np.testing.assert_allclose(free[:3, 3], -shift, atol=1e-6)
     assert not none.any()

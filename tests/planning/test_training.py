@@ -14,9 +14,9 @@ from stable_baselines3 import PPO
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.planning import mdp
+from ladfn_sumo.planning.evaluate import greedy
 from ladfn_sumo.planning.mdp import PlannerState, RewardConfig
 from ladfn_sumo.planning.planner import Planner, PlannerConfig
-from ladfn_sumo.planning.evaluate import greedy
 from ladfn_sumo.planning.training import NET, TrainConfig, environment, load_model, pretrain, train
 
 

@@ -9,8 +9,8 @@ import sys
 import xml.etree.ElementTree as ET
 
 import pytest
-
 from conftest import ROOT, sumo_tool
+
 from ladfn_sumo.scenes import authoring
 
 

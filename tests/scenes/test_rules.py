@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 import shapely
 import sumolib
-
 from conftest import ROOT
+
 from ladfn_sumo.errors import LadfnError
 from ladfn_sumo.scenes import rules as scenes
 from ladfn_sumo.scenes.road import netconvert

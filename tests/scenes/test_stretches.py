@@ -8,8 +8,8 @@ import importlib.util
 import numpy as np
 import shapely
 import sumolib
-
 from conftest import ROOT
+
 from ladfn_sumo.scenes.road import netconvert
 from ladfn_sumo.scenes.stretches import write_stretch
 from ladfn_sumo.simulation.scenario import load_scenario

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
+from conftest import SCENE3
 from shapely.geometry import Polygon
 
-from conftest import SCENE3
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.geometry import planar_pose, transform_points
 from ladfn_sumo.sensor.lidar import Lidar, LidarConfig

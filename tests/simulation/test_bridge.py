@@ -7,8 +7,8 @@ import subprocess
 
 import numpy as np
 import pytest
-
 from conftest import routes, sumo_tool, write_sumocfg
+
 from ladfn_sumo.errors import LadfnError
 from ladfn_sumo.simulation.bridge import SumoBridge, SumoConfig
 from ladfn_sumo.simulation.network import load_network

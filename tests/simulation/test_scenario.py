@@ -6,8 +6,8 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT, SCENE3, routes, straight_network, write_sumocfg
+
 from ladfn_sumo.errors import ScenarioError
 from ladfn_sumo.simulation.scenario import load_scenario
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import subprocess
 
 import numpy as np
-
 from conftest import sumo_tool, write_sumocfg
+
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.simulation.scenario import load_scenario
 from ladfn_sumo.simulation.scripted import ScriptedEgo

@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 import shapely
 import trimesh
+from conftest import SCENE3
+from shapely.geometry import Polygon
 
 from ladfn_sumo.simulation.network import load_network
 from ladfn_sumo.simulation.scenario import load_scenario
@@ -16,9 +18,6 @@ from ladfn_sumo.world.labels import Label
 from ladfn_sumo.world.parts import Layout, SceneBuilder
 from ladfn_sumo.world.static import WorldConfig, build_static_scene
 from ladfn_sumo.world.world import CastingConfig, World, vehicle_parts
-from shapely.geometry import Polygon
-
-from conftest import SCENE3
 
 
 def _plane_and_box_world(engine: str) -> World:

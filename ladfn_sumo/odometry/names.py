@@ -1,0 +1,24 @@
+"""The estimators by name, one name everywhere (the CLI, the tools, results.csv, the
+summaries, the docs), as the overrides of ``OdometryConfig`` that make each. Plain data, so
+that a command line can offer the names before the estimators' compiled code loads."""
+
+from __future__ import annotations
+
+# "loam" is the default, with the car's IMU (gyro and gravity); "loam-lidar" the paper's LIDAR-only
+# LOAM; "loam-gyro" takes the gyro only.
+ESTIMATORS = {
+    "loam": {"backend": "loam", "loam": {"imu": "full"}},
+    "loam-lidar": {"backend": "loam", "loam": {"imu": "off"}},
+    "loam-gyro": {"backend": "loam", "loam": {"imu": "gyro"}},
+    "kiss": {"backend": "kiss"},
+    "oracle": {"backend": "oracle"},  # the true pose: what the planner and the car do, drift aside
+}
+
+
+def estimator_settings(name: str, threads: int = 0, loam: dict | None = None) -> dict:
+    """The OdometryConfig fields of estimator ``name`` (``ESTIMATORS``), with ``threads`` and
+    further ``loam`` settings on top."""
+    settings = {**ESTIMATORS[name], "threads": threads}
+    if loam:
+        settings["loam"] = {**settings.get("loam", {}), **loam}
+    return settings
