@@ -1,0 +1,2 @@
+sumo:
+  lane_change_duration: 3

@@ -1,0 +1,2 @@
+planner:
+  start_hold: 0.0

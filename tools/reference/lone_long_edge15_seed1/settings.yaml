@@ -1,0 +1,2 @@
+planner:
+  edge_clearance: 1.5

@@ -1,4 +1,0 @@
-sumo:
-  extra_args:
-  - --lanechange.duration
-  - '3'

@@ -1,0 +1,3 @@
+odometry:
+  loam:
+    degenerate_floor: 30
