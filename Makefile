@@ -39,6 +39,7 @@ run: setup
 	$(PY) -m ladfn_sumo.run scenarios/scene3.sumocfg --out results/scene3
 
 test: setup
+	$(PY) -m ruff check .
 	$(PY) -m pytest -q
 
 clean:

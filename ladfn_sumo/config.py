@@ -106,7 +106,8 @@ def reference(model: type[BaseModel] = RunConfig, prefix: str = "") -> list[tupl
         if isinstance(default, BaseModel):
             rows += reference(type(default), key + ".")
             continue
-        shown = "null" if default is None else yaml.safe_dump(default, default_flow_style=True).strip().removesuffix("...").strip()
+        flow = yaml.safe_dump(default, default_flow_style=True)
+        shown = "null" if default is None else flow.strip().removesuffix("...").strip()
         rows.append((key, shown, comments.get(name, "")))
     return rows
 

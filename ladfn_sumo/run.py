@@ -5,7 +5,7 @@ examples:
   python -m ladfn_sumo.run scenarios/scene3.sumocfg --method stanley --filter --out results/s3_stanley_f
   python -m ladfn_sumo.run scenarios/scene2.sumocfg --lidar-range 55 --odometry kiss --seed 2
   python -m ladfn_sumo.run my_road.sumocfg --config my_settings.yaml
-  python -m ladfn_sumo.run scenarios/scene3.sumocfg --record recordings/scene3   # sweeps, IMU, truth (docs/recordings.md)
+  python -m ladfn_sumo.run scenarios/scene3.sumocfg --record recordings/scene3   # sweeps, IMU, truth
 
 methods:
   stanley  Vanilla Stanley: the start lane's centre at the speed of the traffic within
@@ -67,7 +67,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         help="who picks ladfn's waypoints: the PPO model (default), or the MDP's greedy "
                              "one-step lookahead or keep-lane baseline")
     parser.add_argument("--seed", type=int, default=None, help="SUMO's and the LIDAR's randomness (default: 0)")
-    parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml", help="settings that differ from the defaults")
+    parser.add_argument("--config", type=Path, default=None, metavar="FILE.yaml",
+                        help="settings that differ from the defaults")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR", help="default: results/<scene>_<method>[_f]")
     parser.add_argument("--overwrite", action="store_true", help="replace a finished run already in --out")
     parser.add_argument("--record", type=Path, default=None, metavar="DIR",

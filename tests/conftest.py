@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-SCENE3 = ROOT / "scenarios" / "v1" / "scene3.sumocfg"  # the v1 scene: a detailed world (lamps, parking) and a car and a van
+# the v1 scene: a detailed world (lamps, parking) and a car and a van
+SCENE3 = ROOT / "scenarios" / "v1" / "scene3.sumocfg"
 
 
 def sumo_tool(name: str) -> str:
@@ -32,7 +33,8 @@ def straight_network(folder: Path, length: float = 150.0, lanes: int = 3) -> Pat
     (folder / "n.nod.xml").write_text(
         f'<nodes><node id="w" x="0" y="0"/><node id="e" x="{length}" y="0"/></nodes>\n')
     (folder / "n.edg.xml").write_text(
-        f'<edges><edge id="main" from="w" to="e" numLanes="{lanes}" width="3.5" spreadType="center" speed="14"/></edges>\n')
+        f'<edges><edge id="main" from="w" to="e" numLanes="{lanes}" width="3.5" spreadType="center" speed="14"/>'
+        '</edges>\n')
     net = folder / "n.net.xml"
     subprocess.run([sumo_tool("netconvert"), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "n.edg.xml"),
                     "-o", str(net), "--offset.disable-normalization", "true", "--no-warnings", "true"],
@@ -59,5 +61,6 @@ def routes(folder: Path, vehicles: str, ego: bool = True, edges: str = "main", r
 def tiny_scene(tmp_path: Path) -> Path:
     """A 150 m three-lane road, no polygons (procedural dressing), a van beside the ego."""
     straight_network(tmp_path)
-    routes(tmp_path, '<vehicle id="van" type="van" route="r" depart="0" departPos="24" departLane="2" departSpeed="8"/>')
+    routes(tmp_path,
+           '<vehicle id="van" type="van" route="r" depart="0" departPos="24" departLane="2" departSpeed="8"/>')
     return write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml")

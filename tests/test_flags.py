@@ -31,8 +31,8 @@ TOOLS = ROOT / "tools"
 ])
 def test_a_bad_number_is_one_line_and_exit_2_with_nothing_written(tmp_path, command, expected):
     out = tmp_path / "out"
-    extra = [] if any(str(c).endswith(("make_scenario.py", "bench_loop.py", "calibrate_odometry.py", "train_planner.py"))
-                      for c in command) else ["--out", str(out)]
+    no_out = ("make_scenario.py", "bench_loop.py", "calibrate_odometry.py", "train_planner.py")
+    extra = [] if any(str(c).endswith(no_out) for c in command) else ["--out", str(out)]
     done = subprocess.run([sys.executable, *map(str, command), *extra], capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 2, done.stderr[-1000:]
     assert done.stderr.strip().count("\n") == 0 and expected in done.stderr, done.stderr

@@ -51,7 +51,8 @@ def test_drift_growing_linearly_averages_to_half_the_final():
 def test_ape_rmse_equals_evo(tmp_path):
     rng = np.random.default_rng(0)
     gt = _line(80, 0.8)
-    est = np.stack([planar_pose(p[0, 3] + rng.normal(0, 0.2), p[1, 3] + rng.normal(0, 0.2), rng.normal(0, 0.02), rng.normal(0, 0.05)) for p in gt])
+    est = np.stack([planar_pose(p[0, 3] + rng.normal(0, 0.2), p[1, 3] + rng.normal(0, 0.2), rng.normal(0, 0.02),
+                                rng.normal(0, 0.05)) for p in gt])
     times = np.arange(80) * 0.1
     write_atomic(tmp_path / "gt.tum", tum_text(times, gt))
     write_atomic(tmp_path / "est.tum", tum_text(times, est))

@@ -90,7 +90,8 @@ def main() -> None:
     print(f"{'engine':<18}" + "".join(f"{s:>16}" for s in stages) + f"{'sweeps/s':>12}")
     for (engine, threads), r in results.items():
         name = f"{engine} ({'all' if threads == 0 else threads} thr)"
-        print(f"{name:<18}" + "".join(f"{r[s]:>13.2f} ms" for s in stages) + f"{1000 / (r['sweep'] + r['vehicle update']):>12.1f}")
+        rate = 1000 / (r["sweep"] + r["vehicle update"])
+        print(f"{name:<18}" + "".join(f"{r[s]:>13.2f} ms" for s in stages) + f"{rate:>12.1f}")
     base = results[("open3d", 0)]["static cast"]
     print("\nstatic cast relative to open3d (all threads): "
           + ", ".join(f"{e} ({t or 'all'} thr) {results[(e, t)]['static cast'] / base:.2f}x" for e, t in rows))

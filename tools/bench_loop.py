@@ -55,7 +55,8 @@ def main() -> None:
     args = parser.parse_args()
     check_numbers(args, seed=(">=", 0))
     if args.all:
-        print("| scene | estimator | ticks | ms a tick: median / p90 / mean | real-time factor |\n|---|---|---|---|---|")
+        print("| scene | estimator | ticks | ms a tick: median / p90 / mean | real-time factor |\n"
+              "|---|---|---|---|---|")
         for scenario in sorted((ROOT / "scenarios").glob("scene*.sumocfg")):
             for estimator in args.estimators:
                 ticks, simulated, wall, n, _ = bench(scenario, args.method, estimator, args.seed)
@@ -66,8 +67,8 @@ def main() -> None:
     runs = {name: bench(args.scenario, args.method, name, args.seed) for name in args.estimators}
     for name, (_, simulated, wall, n, counts) in runs.items():
         work = ", ".join(f"{v / n:.2f} {k}" for k, v in counts.items())
-        print(f"{args.scenario.name}, {args.method}, {name}: {n} ticks, {simulated:.1f} s simulated, {wall:.1f} s wall, "
-              f"real-time factor {simulated / wall:.2f}x" + (f"; a sweep: {work}" if work else ""))
+        print(f"{args.scenario.name}, {args.method}, {name}: {n} ticks, {simulated:.1f} s simulated, "
+              f"{wall:.1f} s wall, real-time factor {simulated / wall:.2f}x" + (f"; a sweep: {work}" if work else ""))
     print("\n| stage | " + " | ".join(f"{name}: median / p90 / mean ms, share" for name in runs) + " |")
     print("|---|" + "---|" * len(runs))
     for stage in STAGES + ["other", "tick"]:

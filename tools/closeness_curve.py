@@ -59,7 +59,8 @@ def drive(job: tuple) -> list[dict]:
 
 
 def summary_markdown(rows: list[dict]) -> str:
-    lines = ["| facades [m] | estimator | lane centre drift % | hugging drift % | hugging's gain |", "|---|---|---|---|---|"]
+    lines = ["| facades [m] | estimator | lane centre drift % | hugging drift % | hugging's gain |",
+             "|---|---|---|---|---|"]
     for distance in sorted({r["distance_m"] for r in rows}):
         for name in dict.fromkeys(r["estimator"] for r in rows):
             cell = {}

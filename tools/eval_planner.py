@@ -38,7 +38,8 @@ from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, inte
 def parse(argv=None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--episodes", type=int, default=1000, help="MDP: seeded initial states")
-    parser.add_argument("--model", type=Path, action="append", default=[], help="another model to evaluate (repeatable)")
+    parser.add_argument("--model", type=Path, action="append", default=[],
+                        help="another model to evaluate (repeatable)")
     parser.add_argument("--closed-loop", action="store_true", help="the closed-loop benchmark instead of the MDP")
     parser.add_argument("--count", type=int, default=100, help="closed loop: situations in the family")
     parser.add_argument("--seed", type=int, default=0, help="closed loop: the family's seed")

@@ -64,7 +64,8 @@ def main(argv=None) -> None:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with staged(args.out.parent, f".{args.out.name}.", "nothing was written") as stage:
         if args.paper:
-            layouts, what = list(scenes.PAPER.values()), "the paper's five scenes (python tools/generate_scenes.py --paper)"
+            layouts = list(scenes.PAPER.values())
+            what = "the paper's five scenes (python tools/generate_scenes.py --paper)"
         else:
             layouts = [scenes.draw(args.seed, k) for k in range(args.count)]
             what = (f"family seed {args.seed}, {args.count} scenes (python tools/generate_scenes.py --seed {args.seed} "

@@ -83,7 +83,8 @@ def convert(osm: Path, out: Path, overwrite: bool) -> str:
     edges = {lane.edge_id for lane in network.lanes if lane.drivable}
     summary = ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items()))
     return (f"{net}: {len(edges)} edges for cars\n{poly}: {summary or 'no shapes'}\n"
-            f"{len(overlaps)} shapes overlap the drivable road (each reported above; the world clips them, world.overlaps)")
+            f"{len(overlaps)} shapes overlap the drivable road (each reported above; the world clips them, "
+            "world.overlaps)")
 
 
 CAR_ROADS = {"motorway", "trunk", "primary", "secondary", "tertiary", "unclassified", "residential", "service",

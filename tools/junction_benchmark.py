@@ -87,7 +87,8 @@ def main(argv=None) -> None:
     turns = "".join(spec.turns for spec in specs.values())
     text = (f"{len(specs)} routes (seed {args.seed}): {sum(s.network == 'grid' for s in specs.values())} on the grid, "
             f"{sum(s.network == 'osm' for s in specs.values())} on the OSM sample; turns: {turns.count('r')} right, "
-            f"{turns.count('l')} left, {turns.count('s')} straight on.\n\n" + junctions.summary_markdown(rows, LATERAL_LIMIT))
+            f"{turns.count('l')} left, {turns.count('s')} straight on.\n\n"
+            + junctions.summary_markdown(rows, LATERAL_LIMIT))
     (args.out / "summary.md").write_text(text)
     print(text + f"\nthis invocation took {(time.perf_counter() - start) / 60:.1f} min")
     backends.exit_on_failures(failed)

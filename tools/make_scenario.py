@@ -4,7 +4,8 @@ start and the traffic around it.
 
     python tools/make_scenario.py networks/mine/mine.net.xml --poly networks/mine/mine.poly.xml \\
         --length 150 --traffic van:left:+6:8 --traffic car:right:+15:7 --out scenarios/mine.sumocfg
-    python tools/make_scenario.py grid.net.xml --from A0A1 --to C2C3 --random-traffic 3 --seed 1 --out scenarios/grid.sumocfg
+    python tools/make_scenario.py grid.net.xml --from A0A1 --to C2C3 --random-traffic 3 --seed 1 \\
+        --out scenarios/grid.sumocfg
     python -m ladfn_sumo.run scenarios/mine.sumocfg
 
 The ego's route is sumolib's shortest path from --from to --to, or the straightest way on
@@ -41,7 +42,8 @@ def main(argv=None) -> None:
     parser.add_argument("--from", dest="start", default=None, metavar="EDGE", help="the ego's first edge")
     parser.add_argument("--to", dest="goal", default=None, metavar="EDGE", help="the ego's last edge (shortest path)")
     parser.add_argument("--length", type=float, default=None, metavar="M", help="metres to drive (ladfn.run_length)")
-    parser.add_argument("--lane", type=int, default=None, help="the ego's start lane index (default: the middle car lane)")
+    parser.add_argument("--lane", type=int, default=None,
+                        help="the ego's start lane index (default: the middle car lane)")
     parser.add_argument("--speed", type=float, default=8.0, help="the ego's cruise speed [m/s] (ladfn.speed)")
     parser.add_argument("--traffic", action="append", default=[], metavar="TYPE:LANE:GAP:SPEED")
     parser.add_argument("--random-traffic", type=int, default=0, metavar="N",

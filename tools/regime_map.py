@@ -78,11 +78,12 @@ def parse(argv=None) -> argparse.Namespace:
                              "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
                              "top; the folder keeps it (settings.yaml) and refuses other settings later")
     parser.add_argument("--reuse", type=Path, default=None, metavar="BASE",
-                        help="another map's --out: each run it holds with identical inputs (the same scene files, the "
-                             "same configuration as far as the run reads it — a Vanilla Stanley run reads none of "
-                             "LADFN's planner keys — and the same clean commit) is copied, not run again")
+                        help="another map's --out: each run it holds with identical inputs (the same scene files, "
+                             "the same configuration as far as the run reads it — a Vanilla Stanley run reads none "
+                             "of LADFN's planner keys — and the same clean commit) is copied, not run again")
     parser.add_argument("--quick", action="store_true",
-                        help="one band (22-24 m), no traffic and a van between, one scene of 60 m (or --run), loam-lidar")
+                        help="one band (22-24 m), no traffic and a van between, one scene of 60 m (or --run), "
+                             "loam-lidar")
     args = parser.parse_args(argv)
     check_numbers(args, scenes=(">=", 1), seed=(">=", 0))
     if args.quick:

@@ -39,7 +39,8 @@ from ladfn_sumo.odometry.names import ESTIMATORS
 def parse(argv=None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scenes", nargs="+", type=Path, default=None,
-                        help=".sumocfg files or folders of them (e.g. a generated family); default: scenarios/scene1..5")
+                        help=".sumocfg files or folders of them (e.g. a generated family); "
+                             "default: scenarios/scene1..5")
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--ranges", nargs="+", type=float, default=list(sweep.RANGES))
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
@@ -60,12 +61,13 @@ def parse(argv=None) -> argparse.Namespace:
                              "run: the sweep sets each run's method, filter, seed, LIDAR range and estimator on "
                              "top; the folder keeps it (settings.yaml) and refuses other settings later")
     parser.add_argument("--reuse", type=Path, default=None, metavar="BASE",
-                        help="another sweep's --out: each run it holds with identical inputs (the same scene files, the "
-                             "same configuration as far as the run reads it — a Vanilla Stanley run reads none of "
-                             "LADFN's planner keys — and the same clean commit) is copied, not run again")
+                        help="another sweep's --out: each run it holds with identical inputs (the same scene files, "
+                             "the same configuration as far as the run reads it — a Vanilla Stanley run reads none "
+                             "of LADFN's planner keys — and the same clean commit) is copied, not run again")
     parser.add_argument("--record", type=Path, default=None, metavar="DIR",
-                        help="also record every run's sweeps, IMU and truth (docs/recordings.md) into DIR/<run folder>; "
-                             "about 0.9 GB a simulated minute, the estimate is printed first (local backend only)")
+                        help="also record every run's sweeps, IMU and truth (docs/recordings.md) into "
+                             "DIR/<run folder>; about 0.9 GB a simulated minute, the estimate is printed first "
+                             "(local backend only)")
     args = parser.parse_args(argv)
     check_numbers(args, seeds=(">=", 1), ranges=(">", 0))
     if args.quick:

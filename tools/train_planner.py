@@ -38,12 +38,14 @@ def main() -> None:
 
     defaults = TrainConfig()
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--timesteps", type=int, default=None, help="default: the variant's recipe (vehicle 400 000, paper 800 000)")
+    parser.add_argument("--timesteps", type=int, default=None,
+                        help="default: the variant's recipe (vehicle 400 000, paper 800 000)")
     parser.add_argument("--seed", type=int, default=defaults.seed)
     parser.add_argument("--envs", type=int, default=defaults.envs, help="parallel environments")
     parser.add_argument("--variant", choices=["vehicle", "paper"], default=defaults.variant,
                         help="the MDP: vehicle (default: the loop's car) or paper (the paper's own)")
-    parser.add_argument("--out", type=Path, default=None, help="output path without suffix (default: the shipped model of --variant)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output path without suffix (default: the shipped model of --variant)")
     parser.add_argument("--mask", action=argparse.BooleanOptionalAction, default=None,
                         help="MaskablePPO with the one-step safety mask (default: on for vehicle, off for paper)")
     parser.add_argument("--kickstart", action=argparse.BooleanOptionalAction, default=None,

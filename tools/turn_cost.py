@@ -183,8 +183,8 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     scenes = {scene for scene, _, _ in runs}
     for estimator, method in sorted({key[1:] for key in runs}) if len(scenes) > 1 else ():  # and over all scenes
-        runs[f"all {len(scenes)} {'groups' if group else 'scenes'}", estimator, method] = [v for key, values in runs.items()
-                                                                if key[1:] == (estimator, method) for v in values]
+        every = [v for key, values in runs.items() if key[1:] == (estimator, method) for v in values]
+        runs[f"all {len(scenes)} {'groups' if group else 'scenes'}", estimator, method] = every
     for (scene, estimator, method), values in sorted(runs.items(), key=lambda item: (item[0][0].startswith("all "),
                                                                                       item[0])):
         m, pooled = Split(*np.mean(values, axis=0)), Split(*np.sum(values, axis=0))

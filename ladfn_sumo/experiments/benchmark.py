@@ -66,8 +66,8 @@ def run_bench_job(job: BenchJob, out: Path) -> tuple[BenchJob, dict | None, str 
     try:
         config = load_config(None, job.overrides())
         result = ClosedLoop(load_scenario(job.scenario), config).run()
-        write_files(out / job.folder, {"config.yaml": dump_config(config).encode(),
-                                       "metrics.json": (json.dumps(result.metrics, indent=2, sort_keys=True) + "\n").encode()})
+        metrics = json.dumps(result.metrics, indent=2, sort_keys=True) + "\n"
+        write_files(out / job.folder, {"config.yaml": dump_config(config).encode(), "metrics.json": metrics.encode()})
         return job, result.metrics, None
     except Exception as err:
         if caused_by_interrupt(err):
@@ -110,8 +110,8 @@ def summarise(jobs: list[BenchJob], out: Path) -> tuple[list[Row], list[tuple[Be
         goals = [m["duration_s"] for m in metrics if m["end_reason"] == "goal"]
         for job, m in zip(mine, metrics):
             if m["end_reason"] != "goal":
-                failures.append((job, f"{m['end_reason']}{' with ' + m['collided_with'] if m.get('collided_with') else ''} "
-                                      f"after {m['distance_m']:.0f} m"))
+                hit = f" with {m['collided_with']}" if m.get("collided_with") else ""
+                failures.append((job, f"{m['end_reason']}{hit} after {m['distance_m']:.0f} m"))
         rows.append(Row(label, len(mine), sum(m["end_reason"].startswith("collision") for m in metrics),
                         sum(m["end_reason"] == "road departure" for m in metrics), len(goals),
                         statistics.fmean(m["distance_m"] / max(m["duration_s"], 1e-9) for m in metrics),

@@ -51,8 +51,9 @@ def networks(folder: Path, root: Path) -> dict[str, tuple[Path, list[Path]]]:
         subprocess.run([tool, *GRID, "-o", str(grid)], check=True, capture_output=True)
     sample = folder / "osm" / "osm.net.xml"
     if not sample.is_file():
-        done = subprocess.run([sys.executable, str(root / "tools" / "import_osm.py"), str(root / "tools" / "osm" / "sample.osm"),
-                               "--out", str(sample.parent)], capture_output=True, text=True)
+        done = subprocess.run([sys.executable, str(root / "tools" / "import_osm.py"),
+                               str(root / "tools" / "osm" / "sample.osm"), "--out", str(sample.parent)],
+                              capture_output=True, text=True)
         if done.returncode != 0:
             raise RuntimeError(done.stderr.strip().splitlines()[-1])
     return {"grid": (grid, []), "osm": (sample, [sample.with_name("osm.poly.xml")])}
@@ -126,8 +127,8 @@ def summary_markdown(rows: list[dict], limit: float) -> str:
         collisions = sum(str(r["end_reason"]).startswith("collision") for r in group)
         lateral = max(float(r.get("turn_lateral_accel_max") or 0.0) for r in group)
         drift = np.median([float(r["avg_drift_m"]) for r in group])
-        lines.append(f"| {odometry} | {label} | {len(group)} | {count('goal')} | {collisions} | {count('road departure')} "
-                     f"| {count('timeout')} | {sum(r['red_met'] or 0 for r in group)} "
+        lines.append(f"| {odometry} | {label} | {len(group)} | {count('goal')} | {collisions} "
+                     f"| {count('road departure')} | {count('timeout')} | {sum(r['red_met'] or 0 for r in group)} "
                      f"| {sum(r['red_stopped'] or 0 for r in group)} | {sum(r['red_run'] or 0 for r in group)} "
                      f"| {sum(r['junction_standstill_ticks'] or 0 for r in group)} | {lateral:.2f}"
                      f"{' (over ' + format(limit, 'g') + ')' if lateral > limit else ''} | {drift:.3f} |")

@@ -114,7 +114,8 @@ def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Seque
     from pathlib import Path
 
     scenes = sorted({key[0] for key in summary})
-    metrics = [("avg_drift_m", "average drift [m]"), ("final_drift_m", "final drift [m]"), ("yaw_offset_deg", "final yaw offset [deg]")]
+    metrics = [("avg_drift_m", "average drift [m]"), ("final_drift_m", "final drift [m]"),
+               ("yaw_offset_deg", "final yaw offset [deg]")]
     colours = ["#7b5ea7", "#3b75af", "#ef8636", "#519e3e", "#c53a32", "#8d6ab8"]
     fig, axes = plt.subplots(len(scenes), 3, figsize=(13, 2.6 * len(scenes)), squeeze=False)
     width = 0.8 / max(len(methods), 1)

@@ -31,9 +31,10 @@ A key is ``kind:arg:arg...``, optionally ``|spec`` (a format spec for its number
   cells are the keys, the column by its header.
 
 Blocks: ``headline`` (the README's table); ``estimators:TARGET`` and
-``paired:TARGET:ESTIMATOR`` (a sweep's tables, from its results.csv); ``cells:TARGET[:COL=VALUE,...]``
-(a map's cells) and ``grid:TARGET[:COL=VALUE,...]`` (their average-drift ratios, a row a band); ``table:PATH[:N]`` (the N-th Markdown table of a published file, first by
-default); ``config`` (every configuration key); ``made:TARGET`` (the commands that make a
+``paired:TARGET:ESTIMATOR`` (a sweep's tables, from its results.csv);
+``cells:TARGET[:COL=VALUE,...]`` (a map's cells) and ``grid:TARGET[:COL=VALUE,...]`` (their
+average-drift ratios, a row a band); ``table:PATH[:N]`` (the N-th Markdown table of a
+published file, first by default); ``config`` (every configuration key); ``made:TARGET`` (the commands that make a
 folder, with a link to its manifest).
 """
 
@@ -185,7 +186,8 @@ def closeness(source: Source, spec: str, distance: str, lane: str, estimator: st
 
 
 def bench(source: Source, spec: str, estimator: str) -> str:
-    found = re.search(rf", {re.escape(estimator)}: .*?real-time factor ([0-9.]+)x", source.text("bench_loop/bench_loop.txt"))
+    found = re.search(rf", {re.escape(estimator)}: .*?real-time factor ([0-9.]+)x",
+                      source.text("bench_loop/bench_loop.txt"))
     if not found:
         raise RenderError(f"bench_loop/bench_loop.txt: no line for {estimator}")
     return _number(found.group(1), spec) + "x"
@@ -208,8 +210,8 @@ def row(source: Source, spec: str, relative: str, column: str, keys: str) -> str
     raise RenderError(f"{relative}: no row {wanted} with a column {column!r}")
 
 
-VALUES = {"pair": pair, "row": row, "cell": cell, "span": span, "count": count, "stanley": stanley, "drift": drift, "run": run,
-          "closeness": closeness, "bench": bench}
+VALUES = {"pair": pair, "row": row, "cell": cell, "span": span, "count": count, "stanley": stanley, "drift": drift,
+          "run": run, "closeness": closeness, "bench": bench}
 
 
 def value(source: Source, key: str) -> str:

@@ -5,8 +5,9 @@ simulation per process) writing its own results folder; a run whose ``metrics.js
 exists is done, so a second invocation skips it (resumable) — if its inputs are the job's
 (``pending``: a folder holding a run of other settings or another scene is refused). A
 variant takes the runs whose inputs are identical from a base folder instead of running
-them (``reuse``). A crashed run is retried once, then reported. ``results.csv`` holds a row a run; the summary gives mean +- std
-over seeds and the LADFN / Vanilla Stanley ratios per scene and range.
+them (``reuse``). A crashed run is retried once, then reported. ``results.csv`` holds a row
+a run; the summary gives mean +- std over seeds and the LADFN / Vanilla Stanley ratios per
+scene and range.
 """
 
 from __future__ import annotations
@@ -208,9 +209,10 @@ def pending(all_jobs: list[Job], out: Path) -> list[Job]:
         if config_digest(made or {}) != config or held.get("scene", scene) != scene:
             wrong.append(folder)
     if wrong:
+        more = f", and {len(wrong) - 1} more" if len(wrong) > 1 else ""
         raise LadfnError(f"--out {out}: {wrong[0].relative_to(out)} holds a run of other settings, another scene or "
-                         f"an older version of the loop (its config.yaml, inputs.json){f', and {len(wrong) - 1} more' if len(wrong) > 1 else ''}; "
-                         "give another --out, or remove those folders to run them again")
+                         f"an older version of the loop (its config.yaml, inputs.json){more}; give another --out, "
+                         "or remove those folders to run them again")
     return todo
 
 
@@ -251,7 +253,8 @@ def collect(all_jobs: list[Job], out: Path) -> list[dict]:
             inputs = out / job.folder / "inputs.json"
             held = json.loads(inputs.read_text()) if inputs.is_file() else {}
             rows.append({**{k: m.get(k) for k in COLUMNS}, "label": job.label, "scene": job.scene,
-                         "odometry": job.odometry, "commit": held.get("commit"), "reused_from": held.get("reused_from")})
+                         "odometry": job.odometry, "commit": held.get("commit"),
+                         "reused_from": held.get("reused_from")})
     return rows
 
 
@@ -366,9 +369,11 @@ def estimators_markdown(rows: list[dict]) -> str:
              "interval, resampling scenes) over the pairs in which both runs reached the goal, and Vanilla Stanley's "
              "median final drift as % of the distance.", "",
              "| estimator | pair | pairs | avg drift | final drift | after-start final drift | Stanley final drift % "
-             "(median) | departures Stanley / LADFN | collisions Stanley / LADFN |", "|---|---|---|---|---|---|---|---|---|"]
+             "(median) | departures Stanley / LADFN | collisions Stanley / LADFN |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for estimator, subset in by_estimator(rows).items():
-        by_metric = {m: paired_log_ratios(subset, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
+        by_metric = {m: paired_log_ratios(subset, m) for m in ("avg_drift_m", "final_drift_m",
+                                                               "after_start_final_drift_m")}
         for pair, prefix in (("no filter", "Vanilla Stanley"), ("+F", "Vanilla Stanley + F")):
             keys = [k for k in by_metric["avg_drift_m"] if k[1] == pair]
             if not keys:
@@ -377,7 +382,8 @@ def estimators_markdown(rows: list[dict]) -> str:
             for m in by_metric:
                 ratio, low, high = bootstrap_ratio([by_metric[m].get(k, []) for k in keys])
                 cells.append(f"{ratio:.2f}x [{low:.2f}, {high:.2f}]" if np.isfinite(low) else f"{ratio:.2f}x")
-            base = [100.0 * r["final_drift_m"] / r["distance_m"] for r in subset if r["label"] == prefix and r["distance_m"]]
+            base = [100.0 * r["final_drift_m"] / r["distance_m"] for r in subset
+                    if r["label"] == prefix and r["distance_m"]]
             label = prefix.replace("Vanilla Stanley", "LADFN")
             pair_rows = [r for r in subset if r["label"] in (prefix, label)]
             departures = " / ".join(str(sum(r["label"] == who and r.get("end_reason") == DEPARTURE for r in pair_rows))
@@ -396,7 +402,8 @@ def paired_markdown(rows: list[dict]) -> str:
     lines = ["Paired ratios Stanley / LADFN on identical input (scene, range, seed), geometric mean over the pairs "
              "in which both runs reached the goal, with a 95 % bootstrap interval (per scene: resampling pairs; "
              "all scenes: resampling scenes).", "",
-             "| scene | pair | pairs | avg drift | final drift | after-start final drift |", "|---|---|---|---|---|---|"]
+             "| scene | pair | pairs | avg drift | final drift | after-start final drift |",
+             "|---|---|---|---|---|---|"]
     by_metric = {m: paired_log_ratios(rows, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
     keys = sorted(by_metric["avg_drift_m"], key=lambda k: (k[1] == "+F", k[0]))  # unfiltered first
 
@@ -408,7 +415,8 @@ def paired_markdown(rows: list[dict]) -> str:
 
     for scene, pair in keys:
         values = [cell([[v] for v in by_metric[m].get((scene, pair), [])]) for m in by_metric]
-        lines.append(f"| {scene} | {pair} | {len(by_metric['avg_drift_m'][(scene, pair)])} | " + " | ".join(values) + " |")
+        lines.append(f"| {scene} | {pair} | {len(by_metric['avg_drift_m'][(scene, pair)])} | "
+                     + " | ".join(values) + " |")
     for pair in ("no filter", "+F"):
         scenes = [k for k in keys if k[1] == pair]
         if len(scenes) > 1:
@@ -427,7 +435,8 @@ def summary_markdown(summary: dict, ratio: dict) -> str:
         values = " | ".join(f"{cell[m][0]:.2f} ± {cell[m][1]:.2f}" if np.isfinite(cell[m][0]) else "—" for m in METRICS)
         lines.append(f"| {key[0]} | {key[1]} | {key[2]:g} m | {values} | {cell['collisions']}/{cell['runs']} | "
                      f"{cell['departures']}/{cell['runs']} |")
-    lines += ["", "| scene | LIDAR range | pair | Stanley / LADFN avg drift | Stanley / LADFN final drift |", "|---|---|---|---|---|"]
+    lines += ["", "| scene | LIDAR range | pair | Stanley / LADFN avg drift | Stanley / LADFN final drift |",
+              "|---|---|---|---|---|"]
     for (scene, rng, pair) in sorted(ratio):
         r = ratio[(scene, rng, pair)]
         lines.append(f"| {scene} | {rng:g} m | {pair} | {r['avg_drift_m']:.2f}x | {r['final_drift_m']:.2f}x |")

@@ -69,8 +69,8 @@ class ClosedLoop:
                 config = self.config
                 meta = {"scene": self.scenario.name, "seed": config.run.seed, "method": config.run.method,
                         "filter": config.run.filter}
-                self.recording = Recording(self.record, config.lidar, meta,
-                                           kiss_config(config.odometry.kiss, config.lidar.range, config.lidar.min_range))
+                kiss = kiss_config(config.odometry.kiss, config.lidar.range, config.lidar.min_range)
+                self.recording = Recording(self.record, config.lidar, meta, kiss)
             result = self._run(progress)
             if self.recording is not None:
                 self.recording.finish()
@@ -119,8 +119,8 @@ class ClosedLoop:
         s0, y0 = frame.to_frenet(np.array([[box.x, box.y]]))[0]
         run_length = self.scenario.run_length or frame.length - s0 - margin
         if s0 + run_length + margin > frame.length:
-            raise ScenarioError(self.scenario.config_path, f"the ego's route is {frame.length - s0:.0f} m long from its "
-                                f"start; it needs ladfn.run_length ({run_length:g} m) + {margin:g} m")
+            raise ScenarioError(self.scenario.config_path, f"the ego's route is {frame.length - s0:.0f} m long from "
+                                f"its start; it needs ladfn.run_length ({run_length:g} m) + {margin:g} m")
         goal = s0 + run_length
         lane = min(frame.section(s0).lane_centres, key=lambda c: abs(c - y0))
         lights = sum(1 for sec in frame.sections if sec.junction and s0 < sec.s0 < goal and

@@ -108,8 +108,8 @@ class Recorder:
         times = np.asarray(self.times)
         true_frenet = self.frame.to_frenet(np.asarray(self.gt_xy))
         est_frenet = self.frame.to_frenet(np.asarray(self.est_xy))
-        yaw_error = np.degrees(np.remainder(np.arctan2(est[:, 1, 0], est[:, 0, 0]) - np.arctan2(gt[:, 1, 0], gt[:, 0, 0])
-                                            + np.pi, 2 * np.pi) - np.pi)
+        turned = np.arctan2(est[:, 1, 0], est[:, 0, 0]) - np.arctan2(gt[:, 1, 0], gt[:, 0, 0])
+        yaw_error = np.degrees(np.remainder(turned + np.pi, 2 * np.pi) - np.pi)
         columns = {"t": times, "s_m": true_frenet[:, 0] - true_frenet[0, 0], "y_m": true_frenet[:, 1],
                    "y_est_m": est_frenet[:, 1], "yaw_rate_deg_s": np.r_[0.0, yaw_rates(gt, times)],
                    "xy_error_m": drift_over_time(gt, est), "yaw_error_deg": yaw_error}
@@ -143,7 +143,8 @@ class Recorder:
             "collision": verdict.end_reason in ("collision", "collision_static"),
             "end_reason": verdict.end_reason,
             "collided_with": verdict.hit,  # "vehicle <SUMO id>", "building <polygon id>", "tree …", "pole …", or None
-            "min_gap_m": round(min_gap, 3) if math.isfinite(min_gap) else None,  # true boxes, ego to traffic; None: none seen
+            # true boxes, ego to traffic; None: none seen
+            "min_gap_m": round(min_gap, 3) if math.isfinite(min_gap) else None,
             "world_overlaps": len(self.layout.overlaps),  # shapes drawn onto the road (world.overlaps)
             "method": cfg.run.method,
             "filter": cfg.run.filter,

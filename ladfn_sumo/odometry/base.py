@@ -35,7 +35,8 @@ class OdometryConfig(BaseModel):
     loam: LoamSettings = LoamSettings()
 
 
-def make_odometry(config: OdometryConfig, lidar: LidarConfig, truth: Callable[[], np.ndarray] | None = None) -> Odometry:
+def make_odometry(config: OdometryConfig, lidar: LidarConfig,
+                  truth: Callable[[], np.ndarray] | None = None) -> Odometry:
     """The configured backend; ``truth`` (the true sensor pose in the odometry frame, now)
     is what the ``oracle`` returns, and only it reads it."""
     if config.backend == "oracle":

@@ -67,7 +67,8 @@ def unreliable(ring: np.ndarray) -> np.ndarray:
     depth = np.sqrt(ring[:, 0] ** 2 + ring[:, 1] ** 2 + ring[:, 2] ** 2)
     step2 = np.empty(n - 1)  # |p_{i+1} - p_i|^2
     for i in range(n - 1):
-        step2[i] = (ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2 + (ring[i + 1, 2] - ring[i, 2]) ** 2
+        step2[i] = ((ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2
+                    + (ring[i + 1, 2] - ring[i, 2]) ** 2)
     for i in range(HALF_WINDOW, n - HALF_WINDOW - 1):
         if step2[i] <= 0.1:
             continue
@@ -113,7 +114,8 @@ def _label_rings(points, bounds):
         picked = unreliable(ring)
         step2 = np.full(len(ring), np.inf)
         for i in range(len(ring) - 1):
-            step2[i] = (ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2 + (ring[i + 1, 2] - ring[i, 2]) ** 2
+            step2[i] = ((ring[i + 1, 0] - ring[i, 0]) ** 2 + (ring[i + 1, 1] - ring[i, 1]) ** 2
+                        + (ring[i + 1, 2] - ring[i, 2]) ** 2)
         for i in range(len(ring)):
             if np.isnan(c[i]):
                 picked[i] = True

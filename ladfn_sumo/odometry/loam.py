@@ -86,7 +86,8 @@ class LoamSettings(BaseModel):
     pairings: int = Field(6, ge=1)  # pairing rounds per deskew round, each followed by ...
     steps: int = Field(4, ge=1)  # ... Gauss-Newton steps on those pairs
     converged: float = Field(1e-4, gt=0.0)  # [m, rad] a step this small ends the steps on one set of pairs
-    repair: float = Field(0.01, gt=0.0)  # [m] a pose change (or a new deskew) that moves the features less keeps the pairs
+    # [m] a pose change (or a new deskew) that moves the features less keeps the pairs
+    repair: float = Field(0.01, gt=0.0)
     motion_window: int = Field(3, ge=1)  # sweeps averaged into the constant-velocity guess
     ground_vertical: bool = True  # LeGO-LOAM: ground rows move only z, roll and pitch
     # "rounds": deskewed with the guess, aligned as a rigid cloud, deskewed again with that
@@ -252,7 +253,8 @@ class LoamOdometry:
                     # A new deskew moves the features by millimetres: the last pairs hold.
                     src, foot, normal, groups, ids = self._pairs(clouds, motion, end, max(s.max_correspondence, kernel),
                                                                  group, ids if attempt == 0 else None)
-                    inliers = float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel)) if len(src) else 0.0
+                    inliers = (float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel))
+                               if len(src) else 0.0)
                     new_begin, new_end, degenerate = solve_pairs(src, foot, normal, groups, begin, end, kernel, s.steps,
                                                                  s.converged, s.degenerate_floor, FEATURE_RANGE)
                     change = invert(end) @ new_end

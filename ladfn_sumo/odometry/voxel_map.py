@@ -123,8 +123,8 @@ class VoxelMap:
         if its neighbourhood is a line (edge map), its fit brought up to date first."""
         out = np.full(len(query), EMPTY, dtype=np.int64)
         _pair(np.ascontiguousarray(query, dtype=np.float64), reach, sweep, self.cell, self.neighbours, self.lines,
-              self.ground, self.dominance, self.max_age, self.origin, self.count, self.points, self.axis, self.state, self.stamp,
-              self.table_keys, self.table_cell, out)
+              self.ground, self.dominance, self.max_age, self.origin, self.count, self.points, self.axis, self.state,
+              self.stamp, self.table_keys, self.table_cell, out)
         return out
 
 

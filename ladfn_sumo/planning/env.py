@@ -12,7 +12,8 @@ Observation (``slots`` traffic slots, default 2 as in the paper), normalised for
 network and clipped to [-1, 1]:
 
     x_e / 50 m, y_e / 10 m, y_c, edge_l / 10 m, edge_r / 10 m, k / duration, [v_e / 5 m/step,]
-    per slot (nearest vehicles first): presence, (x_i - x_e) / 25 m, (y_i - y_e) / 10 m, v_i / 5 m/step[, length_i / 10 m]
+    per slot (nearest vehicles first): presence, (x_i - x_e) / 25 m, (y_i - y_e) / 10 m, v_i / 5 m/step,
+        [length_i / 10 m]
 
 Traffic positions are given relative to the ego (the same information as the paper's RL
 frame coordinates, x_e being in the state, but at the resolution that collisions need).
@@ -56,10 +57,12 @@ class StateObservation(ObservationType):
         self.slots = slots
 
     def space(self) -> spaces.Space:
-        return spaces.Box(-1.0, 1.0, shape=(observation_size(self.slots, self.env.config["variant"]),), dtype=np.float32)
+        return spaces.Box(-1.0, 1.0, shape=(observation_size(self.slots, self.env.config["variant"]),),
+                          dtype=np.float32)
 
     def observe(self) -> np.ndarray:
-        return encode(self.env.state, self.slots, self.env.steps, self.env.config["duration"], self.env.config["variant"])
+        return encode(self.env.state, self.slots, self.env.steps, self.env.config["duration"],
+                      self.env.config["variant"])
 
 
 class WaypointAction(ActionType):
@@ -227,7 +230,8 @@ class WaypointEnv(AbstractEnv):
             y = -(self.state.edge_r + (k + 0.5) * width)
             network.add_lane("a", "b", StraightLane([-60.0, y], [400.0, y], width=width))
         self.road = Road(network=network, np_random=self.np_random)
-        self.vehicle = Vehicle(self.road, [self.state.x_e, -self.state.y_e], 0.0, self.cruise / self.config["step_duration"])
+        self.vehicle = Vehicle(self.road, [self.state.x_e, -self.state.y_e], 0.0,
+                               self.cruise / self.config["step_duration"])
         self.road.vehicles = [self.vehicle] + [Vehicle(self.road, [x, -y], 0.0, v / self.config["step_duration"])
                                                for x, y, v, *_ in self.state.traffic]
 

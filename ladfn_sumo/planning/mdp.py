@@ -132,7 +132,8 @@ class PlannerState:
     v_e: float = 0.0  # [m/step] the ego's speed (the vehicle variant's; the paper's state has none)
 
     def __post_init__(self) -> None:
-        traffic = np.asarray(self.traffic, dtype=float).reshape(len(self.traffic), -1) if len(self.traffic) else np.zeros((0, 5))
+        traffic = np.asarray(self.traffic, dtype=float).reshape(len(self.traffic), -1) if len(self.traffic) \
+            else np.zeros((0, 5))
         if traffic.shape[1] == 3:  # sizes not given: cars
             traffic = np.column_stack([traffic, np.tile(CAR, (len(traffic), 1))])
         object.__setattr__(self, "traffic", traffic)
@@ -167,7 +168,8 @@ class Motions:
 
     def state(self, before: PlannerState, k: int) -> PlannerState:
         """The state after the batch's k-th action."""
-        return replace(before, x_e=float(self.x[k]), y_e=float(self.y[k]), traffic=self.traffic[-1], v_e=float(self.v[k]))
+        return replace(before, x_e=float(self.x[k]), y_e=float(self.y[k]), traffic=self.traffic[-1],
+                       v_e=float(self.v[k]))
 
 
 def transition(state: PlannerState, action: int, dynamics: Dynamics) -> PlannerState:
@@ -288,7 +290,8 @@ def feature_reward(after: PlannerState, dy: float, config: RewardConfig) -> floa
     return config.K1 * yc * y_hat - config.K2 * (1.0 - abs(yc)) * abs(dy)
 
 
-def traffic_reward(before: PlannerState, after: PlannerState, dx: float, near: np.ndarray, config: RewardConfig) -> float:
+def traffic_reward(before: PlannerState, after: PlannerState, dx: float, near: np.ndarray,
+                   config: RewardConfig) -> float:
     """T of the paper: sum_i p_i [K3 |dx - v_i| + K4 (|y_i' - y_e'| - |y_i - y_e|)]."""
     if not near.any():
         return 0.0
@@ -312,7 +315,8 @@ def _follow(state: PlannerState, dynamics: Dynamics) -> np.ndarray:
     overlap) capped at Krauss's safe speed behind the ego [m/step]."""
     traffic = state.traffic.copy()
     per_s = 1.0 / dynamics.step_duration
-    behind = (traffic[:, 0] < state.x_e) & (np.abs(traffic[:, 1] - state.y_e) < 0.5 * (traffic[:, 4] + dynamics.ego_width))
+    behind = ((traffic[:, 0] < state.x_e)
+              & (np.abs(traffic[:, 1] - state.y_e) < 0.5 * (traffic[:, 4] + dynamics.ego_width)))
     for i in np.flatnonzero(behind):
         gap = state.x_e - 0.5 * dynamics.ego_length - traffic[i, 0] - 0.5 * traffic[i, 3] - KRAUSS_MIN_GAP
         lead, own = state.v_e * per_s, traffic[i, 2] * per_s

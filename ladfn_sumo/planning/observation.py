@@ -32,7 +32,8 @@ def encode(state: PlannerState, slots: int, step: int, duration: int, variant: s
     (see module docstring)."""
     vehicle = variant != "paper"
     elapsed = min(step / duration, 1.0)
-    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE, elapsed]
+    head = [state.x_e / X_SCALE, state.y_e / Y_SCALE, state.y_c, state.edge_l / Y_SCALE, state.edge_r / Y_SCALE,
+            elapsed]
     if vehicle:
         head.append(state.v_e / V_SCALE)
     rel = state.traffic[:, :2] - (state.x_e, state.y_e)

@@ -116,7 +116,8 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     out.parent.mkdir(parents=True, exist_ok=True)
     env_config = config.environment()
     vec = make_vec_env("ladfn-waypoint-v0", n_envs=config.envs, seed=config.seed, env_kwargs={"config": env_config})
-    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=config.eval_envs, seed=10_000 + config.seed, env_kwargs={"config": env_config})
+    eval_env = make_vec_env("ladfn-waypoint-v0", n_envs=config.eval_envs, seed=10_000 + config.seed,
+                            env_kwargs={"config": env_config})
     if config.normalize_reward:
         from stable_baselines3.common.vec_env import VecNormalize
 
@@ -125,7 +126,8 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     logs = tensorboard if tensorboard is not None and importlib.util.find_spec("tensorboard") else None
     algo = MaskablePPO if config.masked else PPO
     model = algo(
-        "MlpPolicy", vec, learning_rate=(lambda left: left * config.learning_rate) if config.lr_decay else config.learning_rate, n_steps=config.n_steps, batch_size=config.batch_size,
+        "MlpPolicy", vec, n_steps=config.n_steps, batch_size=config.batch_size,
+        learning_rate=(lambda left: left * config.learning_rate) if config.lr_decay else config.learning_rate,
         n_epochs=config.n_epochs, gamma=config.gamma, ent_coef=config.ent_coef, seed=config.seed, device="cpu",
         policy_kwargs={"net_arch": {"pi": list(config.net), "vf": list(config.net)}, "activation_fn": torch.nn.ReLU},
         tensorboard_log=str(logs) if logs else None, verbose=0,
@@ -135,8 +137,9 @@ def train(config: TrainConfig, out: Path, progress_bar: bool = True, tensorboard
     pretrain_wall = time.perf_counter() - start
     best_dir = out.parent / f".{out.stem}_best"
     evaluator = MaskableEvalCallback if config.masked else EvalCallback
-    callback = evaluator(eval_env, n_eval_episodes=config.eval_episodes, eval_freq=max(1, config.eval_every // config.envs),
-                            best_model_save_path=str(best_dir), deterministic=True, verbose=0)
+    callback = evaluator(eval_env, n_eval_episodes=config.eval_episodes,
+                         eval_freq=max(1, config.eval_every // config.envs), best_model_save_path=str(best_dir),
+                         deterministic=True, verbose=0)
     model.learn(total_timesteps=config.timesteps, callback=callback, progress_bar=progress_bar)
     wall = time.perf_counter() - start  # kickstart and PPO
     best = best_dir / "best_model.zip"

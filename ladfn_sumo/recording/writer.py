@@ -103,7 +103,8 @@ class Recording:
             from ladfn_sumo.recording.bag import BagWriter
 
             self.bag = BagWriter(self.stage / "bag")
-            self.view = view.RunView(self.stage / "run.rrd", str(meta.get("scene", "run"))) if view.available() else None
+            self.view = view.RunView(self.stage / "run.rrd",
+                                     str(meta.get("scene", "run"))) if view.available() else None
             if kiss is not None:
                 from kiss_icp.config.parser import write_config
 

@@ -108,7 +108,8 @@ def crossing_traffic(count: int, seed: int, route: list) -> list[Placed]:
         node = a.getToNode()
         for into in node.getIncoming():
             for out in into.getOutgoing():
-                if into.getID() in ours or out.getID() in ours or not (into.allows("passenger") and out.allows("passenger")):
+                cars = into.allows("passenger") and out.allows("passenger")
+                if into.getID() in ours or out.getID() in ours or not cars:
                     continue
                 if into.getFromNode() == out.getToNode():
                     continue  # a U-turn
@@ -251,12 +252,13 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
         if not LENGTHS[t.type] <= pos <= first.getLength():
             raise AuthoringError(f"traffic {k + 1} ({t.type}, gap {t.gap:+g} m): its front would start at {pos:.0f} m "
                                  f"of edge {first.getID()}, which is {first.getLength():.0f} m long")
-        body.append(f'<vehicle id="{t.type}{k}" type="{_type_id(t.type, t.speed, t.keep_right or 0.0)}" route="ego_route" depart="0" '
+        kind = _type_id(t.type, t.speed, t.keep_right or 0.0)
+        body.append(f'<vehicle id="{t.type}{k}" type="{kind}" route="ego_route" depart="0" '
                     f'departPos="{pos:g}" departLane="{where}" departSpeed="0"/>')
     for k, p in enumerate(sorted(others, key=lambda p: p.depart)):  # SUMO wants departures in order
         body.append(f'<vehicle id="{p.type}_r{k}" type="{_type_id(p.type, p.speed, 0.0)}" depart="{p.depart:g}" '
-                    f'departPos="{p.position:g}" departLane="{p.lane}" departSpeed="0"><route edges="{" ".join(p.route)}"/>'
-                    "</vehicle>")
+                    f'departPos="{p.position:g}" departLane="{p.lane}" departSpeed="0">'
+                    f'<route edges="{" ".join(p.route)}"/></vehicle>')
     out = Path(out)
     routes = out.with_name(out.name.removesuffix(".sumocfg") + ".rou.xml")
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -265,7 +267,8 @@ def write_scenario(out: Path, net_file: Path, poly_files: list[Path], route: lis
         return saxutils.quoteattr(",".join(os.path.relpath(Path(p).resolve(), out.parent.resolve()) for p in paths))
 
     note = f": {saxutils.escape(comment).replace('--', '-')}" if comment else ""
-    routes.write_text(f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by tools/make_scenario.py{note} -->\n<routes>\n'
+    routes.write_text('<?xml version="1.0" encoding="UTF-8"?>\n'
+                      f"<!-- written by tools/make_scenario.py{note} -->\n<routes>\n"
                       + "".join(f"    {line}\n" for line in body) + "</routes>\n")
     additional = f"        <additional-files value={rel(*poly_files)}/>\n" if poly_files else ""
     out.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<configuration>\n    <input>\n'

@@ -215,7 +215,8 @@ def draw(seed: int, index: int, rules: Rules = RULES) -> SceneLayout:
             kind = "rich"
         elif kind == "rich":
             length = float(rng.uniform(*rules.rich_length))
-            blocks.append(Block("rich", round(at, 1), round(length, 1), side, round(float(rng.uniform(*rules.rich_facade)), 1)))
+            blocks.append(Block("rich", round(at, 1), round(length, 1), side,
+                                round(float(rng.uniform(*rules.rich_facade)), 1)))
             side = side if rng.uniform() < 0.5 else -side  # the next rich block: the same side or the other
             kind = "poor"
         else:

@@ -103,8 +103,8 @@ def _buildings(centre: np.ndarray, situation: Situation, rng: np.random.Generato
         at = float(rng.uniform(0.0, 6.0))
         while at < line.length - 12.0:
             size, depth = float(rng.uniform(10.0, 16.0)), float(rng.uniform(8.0, 12.0))
-            corners = line.beside([at, at + size, at + size, at], side * np.array([half + setback, half + setback,
-                                                                                half + setback + depth, half + setback + depth]))
+            near, far = half + setback, half + setback + depth
+            corners = line.beside([at, at + size, at + size, at], side * np.array([near, near, far, far]))
             lines.append(building_poly(f"b{len(lines)}", corners, rng.uniform(8.0, 20.0)))
             at += size + float(rng.uniform(2.0, 6.0))
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<!-- written by ladfn_sumo.scenes.situations -->\n'

@@ -194,7 +194,8 @@ class Body:
             return np.zeros((len(taus), 3)), np.zeros((len(taus), 3))
         c = self.config
         s = self.travelled + motion.distance_at(taus)
-        z, slope = self.road.height(np.column_stack([s + 0.5 * c.wheelbase, s - 0.5 * c.wheelbase]))  # (n, 2 axles, 2 tracks)
+        # (n, 2 axles, 2 tracks)
+        z, slope = self.road.height(np.column_stack([s + 0.5 * c.wheelbase, s - 0.5 * c.wheelbase]))
         dz = slope * motion.speed_at(taus)[:, None, None]
         return tuple(np.column_stack([v.mean(axis=(1, 2)), (v[:, 0].mean(axis=1) - v[:, 1].mean(axis=1)) / c.wheelbase,
                                       (v[:, :, 0].mean(axis=1) - v[:, :, 1].mean(axis=1)) / c.track]) for v in (z, dz))
@@ -216,7 +217,8 @@ def _integrate(y, drive, road_rate, omega, damp, h, substeps):  # pragma: no cov
         a3 = w2 * (drive[j + 1] - x3) + damp * (road_rate[j + 1] - v3)
         x4, v4 = x + h * v3, v + h * a3
         a4 = w2 * (drive[j + 2] - x4) + damp * (road_rate[j + 2] - v4)
-        y = np.concatenate((x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4), v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)))
+        y = np.concatenate((x + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
+                            v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)))
         out[k, :6] = y
         out[k, 6:] = w2 * (drive[j + 2] - y[:3]) + damp * (road_rate[j + 2] - y[3:])
     return out

@@ -69,7 +69,8 @@ class Scan:
         return len(self.points)
 
     def select(self, keep: np.ndarray) -> "Scan":
-        return Scan(self.points[keep], self.ring[keep], self.time[keep], self.label[keep], self.actor[keep], self.actor_ids)
+        return Scan(self.points[keep], self.ring[keep], self.time[keep], self.label[keep], self.actor[keep],
+                    self.actor_ids)
 
 
 class Lidar:
@@ -108,7 +109,8 @@ class Lidar:
             origins, directions = _world_rays(local, np.ones(len(self.column_time)), end, np.zeros(3), np.zeros(3))
         hits = self.world.cast(origins, directions, cfg.range)
         noise = self.rng.normal(0.0, cfg.noise_std, len(hits.distance))
-        lost = self.rng.random(len(hits.distance)) < cfg.dropout if cfg.dropout > 0 else np.zeros(len(noise), dtype=bool)
+        lost = self.rng.random(len(hits.distance)) < cfg.dropout if cfg.dropout > 0 \
+            else np.zeros(len(noise), dtype=bool)
         keep, points = _returns(local.reshape(-1, 3), hits.distance, noise, lost, cfg.min_range)
         return Scan(points, self._ring[keep], self._time[keep], hits.label[keep], hits.actor[keep], hits.actor_ids)
 

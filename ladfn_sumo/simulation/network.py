@@ -186,8 +186,8 @@ def route_frame(network: RoadNetwork, route: tuple[str, ...], source) -> RouteFr
         if k:
             ways = network.between(route[k - 1], edge_id)
             if not ways:
-                raise ScenarioError(source, f"the ego's route goes from edge {route[k - 1]!r} to {edge_id!r}, but no car "
-                                    "lane of the one leads to the other; route it through connected edges")
+                raise ScenarioError(source, f"the ego's route goes from edge {route[k - 1]!r} to {edge_id!r}, but no "
+                                    "car lane of the one leads to the other; route it through connected edges")
             if len(ways[0].via) >= 2:
                 through = _junction_centre(ways, pieces[-1][-1], centre[0])
                 length = float(np.sum(np.linalg.norm(np.diff(through, axis=0), axis=1)))

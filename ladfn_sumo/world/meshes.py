@@ -51,7 +51,8 @@ def pole(x: float, y: float, ground: float, towards: float, rng: np.random.Gener
     return trimesh.util.concatenate([mast, arm, head])
 
 
-def building(footprint: Polygon, height: float, ground: float, rng: np.random.Generator, detail: bool = True) -> trimesh.Trimesh:
+def building(footprint: Polygon, height: float, ground: float, rng: np.random.Generator,
+             detail: bool = True) -> trimesh.Trimesh:
     """The footprint extruded to ``height``; with ``detail``, facades as a LIDAR sees a
     real street: piers and floor bands standing proud of window recesses, sometimes
     balconies, so walls carry vertical and horizontal edges and no facade is one plane."""

@@ -86,7 +86,8 @@ class SceneBuilder:
         return StaticScene(np.vstack(vertices), np.vstack(faces), np.concatenate(labels), layout)
 
 
-def add_building(builder, layout, polygon: Polygon, height: float, base: float, detail: bool, rng, ident: str = "") -> None:
+def add_building(builder, layout, polygon: Polygon, height: float, base: float, detail: bool, rng,
+                 ident: str = "") -> None:
     for part in getattr(polygon, "geoms", [polygon]):
         builder.add(meshes.building(part, height, base, rng, detail), Label.BUILDING)
         layout.buildings.append(part)

@@ -82,7 +82,8 @@ class WorldConfig(BaseModel):
     facade_detail: bool = True  # piers, floor bands, window recesses, balconies
     tree_spacing: float = Field(7.0, gt=0.5)  # [m] in vegetation polygons
     default_building_height: float = Field(12.0, gt=0.0)  # [m] when a polygon has none
-    dressing: Literal["auto", "always", "never"] = "auto"  # auto: procedural buildings, trees and lamps when the files bring no shapes
+    # auto: procedural buildings, trees and lamps when the files bring no shapes
+    dressing: Literal["auto", "always", "never"] = "auto"
     overlaps: Literal["clip", "refuse", "keep"] = "clip"  # shapes drawn onto the drivable road
 
 
@@ -173,7 +174,8 @@ def read_shapes(path: Path) -> list[Shape]:
             else:
                 points = [(float(element.get("x")), float(element.get("y")))]
         except (TypeError, ValueError):
-            raise ScenarioError(path, f"{element.tag} {element.get('id')!r} has an unreadable position or shape") from None
+            raise ScenarioError(path,
+                                f"{element.tag} {element.get('id')!r} has an unreadable position or shape") from None
         shapes.append(Shape(element.get("id", ""), element.get("type", "").lower(), np.array(points), params, path))
     return shapes
 

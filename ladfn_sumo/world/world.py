@@ -162,9 +162,11 @@ def _local_parts(length: float, width: float, height: float) -> list[tuple[float
     if height > TALL_VEHICLE:  # van, truck, bus: a cargo box behind a lower cab
         cab = min(1.2, 0.25 * length)
         box_len = length - cab
-        parts.append((-hl + 0.5 * box_len, 0.0, 0.5 * (CLEARANCE + height), 0.5 * box_len, hw, 0.5 * (height - CLEARANCE)))
+        parts.append((-hl + 0.5 * box_len, 0.0, 0.5 * (CLEARANCE + height), 0.5 * box_len, hw,
+                      0.5 * (height - CLEARANCE)))
         cab_top = height - 0.45
-        parts.append((hl - 0.5 * cab, 0.0, 0.5 * (CLEARANCE + cab_top), 0.5 * cab, hw - 0.03, 0.5 * (cab_top - CLEARANCE)))
+        parts.append((hl - 0.5 * cab, 0.0, 0.5 * (CLEARANCE + cab_top), 0.5 * cab, hw - 0.03,
+                      0.5 * (cab_top - CLEARANCE)))
         mirror_x, mirror_z = hl - cab, cab_top - 0.4
         for k in (0.25, 0.5, 0.75):  # side seams and rails of the cargo box
             for sy in (1, -1):

@@ -35,7 +35,8 @@ def test_the_family_keeps_its_rules_and_is_fixed_by_its_seed():
     assert 0.15 < len(changers) / len(vehicles) < 0.4
     assert {"car", "van"} == {t.type for t in vehicles} and {s.buildings for s in family} == set(situations.SIDES)
     curved = [s for s in family if s.curve_deg]
-    assert 0.35 < len(curved) / len(family) < 0.65 and min(s.curve_deg for s in curved) < 0 < max(s.curve_deg for s in curved)
+    assert 0.35 < len(curved) / len(family) < 0.65
+    assert min(s.curve_deg for s in curved) < 0 < max(s.curve_deg for s in curved)
     assert any(t.speed < 8.0 for t in vehicles) and any(t.speed > 8.0 for t in vehicles)
     assert any(t.gap < -LENGTHS[t.type] for t in vehicles) and any(t.gap > 5.0 for t in vehicles)
 

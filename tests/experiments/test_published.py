@@ -51,7 +51,8 @@ def test_publishing_copies_the_files_with_a_manifest_and_replaces_only_a_whole_f
     assert held["regenerated"] and held["commit"] == "abc" and held["configuration"]["settings"] == "grow.yaml"
     assert held["runs"] == {"count": 3, "commits": {"abc": 2, "def": 1}, "reused": 1}  # "def": a stitched folder
     assert "edge_clearance_growth: 0.0035" in (dest / "config.yaml").read_text()
-    assert held["machine"]["cores"] >= 1 and held["packages"]["libsumo"] and held["packages"]["torch"].startswith("2.13.0")
+    assert held["machine"]["cores"] >= 1 and held["packages"]["libsumo"]
+    assert held["packages"]["torch"].startswith("2.13.0")
     (work / "summary.md").unlink()
     with pytest.raises(FileNotFoundError, match="summary.md"):
         published.publish(target, work, dest, {"commands": ["x"], "commit": "new", "wall_s": 1.0})

@@ -80,7 +80,8 @@ def test_each_kind_of_value_on_a_hand_made_reference(reference):
     assert v("stanley:demo:loam:no filter") == "1.50"  # final drift % of 100 / 200 m: 2, 4, 1, 0.5 -> median 1.5
     assert v("drift:demo:loam:Vanilla Stanley") == "0.50–4.00"
     assert v("run:demo:s1:LADFN:45:1:loam:distance_m|.0f") == "200"
-    assert v("cell:map:22-24:none:loam:no filter") == "1.23x [1.01, 1.50]" and v("cell:map:26-28:none:loam:no filter:pairs") == "7"
+    assert v("cell:map:22-24:none:loam:no filter") == "1.23x [1.01, 1.50]"
+    assert v("cell:map:26-28:none:loam:no filter:pairs") == "7"
     assert v("span:map:ratio_avg:traffic=none") == "0.90–1.23x"
     with pytest.raises(rendering.RenderError, match="no cell"):
         v("cell:map:14-16:none:loam:no filter")

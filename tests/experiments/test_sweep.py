@@ -54,7 +54,8 @@ def test_departures_are_counted_beside_collisions_and_the_new_columns_read_back(
     summary = sweep.summarise(back)
     assert summary[("sceneX", "LADFN + F", 45.0)]["departures"] == 1
     assert summary[("sceneX", "Vanilla Stanley + F", 45.0)]["departures"] == 0
-    assert "| 0/3 | 1/3 |" in sweep.summary_markdown(summary, sweep.ratios(summary))  # LADFN + F: no collision, a departure
+    table = sweep.summary_markdown(summary, sweep.ratios(summary))
+    assert "| 0/3 | 1/3 |" in table  # LADFN + F: no collision, a departure
 
 
 def test_the_figure_hatches_collisions_and_departures_differently():
@@ -72,8 +73,8 @@ def test_figure_writer_makes_png_and_pdf(tmp_path):
 
 def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
     straight_network(tmp_path, length=120.0)
-    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" departSpeed="0"/>',
-           run_length=30.0)
+    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" '
+           'departSpeed="0"/>', run_length=30.0)
     scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", name="tiny")
     out = tmp_path / "sweep"
     command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--quick", "--scenes", str(scene),
@@ -131,7 +132,8 @@ def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_pat
         assert "2 runs on 2 Ray nodes" in first.stdout, first.stdout
         assert not list(driver.iterdir()), "the driver's working folder stays untouched"
         files = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
-        assert files == sorted(p.relative_to(tmp_path / "local") for p in (tmp_path / "local").rglob("*") if p.is_file())
+        local = tmp_path / "local"
+        assert files == sorted(p.relative_to(local) for p in local.rglob("*") if p.is_file())
         for name in files:  # the same bytes as the local backend's, wall times aside
             if name.name != "timing.json":
                 assert (out / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name

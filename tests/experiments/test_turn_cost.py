@@ -91,7 +91,8 @@ def test_group_merges_scenes_by_the_regex_and_a_bad_one_is_refused(tmp_path):
 
 def test_arrival_splits_each_pair_where_ladfn_settles_in_its_final_lane(tmp_path):
     # LADFN moves 0 -> 3.5 m over ticks 199-239 and is within 0.5 m of 3.5 m from tick 234 (23.5 s) on; by then it has
-    # made 1 mm of xy error a tick (0.234 m), after it 0.5 mm (5 mm/s); Stanley 2 mm a tick throughout (0.468 m, 20 mm/s)
+    # made 1 mm of xy error a tick (0.234 m), after it 0.5 mm (5 mm/s); Stanley 2 mm a tick throughout (0.468 m,
+    # 20 mm/s)
     k = np.arange(N)
     y, _ = _lane_change()
     for scene, ending in (("sceneX", "goal"), ("sceneY", "road departure")):
@@ -103,5 +104,6 @@ def test_arrival_splits_each_pair_where_ladfn_settles_in_its_final_lane(tmp_path
             (runs / method / "r45" / "s0" / "metrics.json").write_text('{"end_reason": "%s"}' % ending)
     done = _run(tmp_path / "sweep", "--arrival")
     assert done.returncode == 0, done.stderr
-    rows = [line for line in done.stdout.split("From LADFN's arrival")[1].splitlines() if line.startswith(("| sceneX", "| sceneY"))]
+    rows = [line for line in done.stdout.split("From LADFN's arrival")[1].splitlines()
+            if line.startswith(("| sceneX", "| sceneY"))]
     assert rows == ["| sceneX | loam | no filter | 1 | 23.5 / 30.0 | 0.468 / 0.234 | 20.00 / 5.00 |"]  # Y departed

@@ -70,8 +70,9 @@ def test_both_methods_turn_left_and_right_through_the_lights(grid, tmp_path, met
 
 
 def test_the_osm_sample_turns_right_at_its_signals(tmp_path):
-    imported = subprocess.run([sys.executable, str(ROOT / "tools" / "import_osm.py"), str(ROOT / "tools" / "osm" / "sample.osm"),
-                               "--out", str(tmp_path / "osm")], capture_output=True, text=True)
+    imported = subprocess.run([sys.executable, str(ROOT / "tools" / "import_osm.py"),
+                               str(ROOT / "tools" / "osm" / "sample.osm"), "--out", str(tmp_path / "osm")],
+                              capture_output=True, text=True)
     assert imported.returncode == 0, imported.stderr
     made = subprocess.run([sys.executable, str(ROOT / "tools" / "make_scenario.py"), "osm/osm.net.xml", "--poly",
                            "osm/osm.poly.xml", "--from", "1000#0", "--to=-1001#0", "--length", "120",
@@ -79,7 +80,8 @@ def test_the_osm_sample_turns_right_at_its_signals(tmp_path):
     assert made.returncode == 0, made.stderr
     network = load_network(tmp_path / "osm" / "osm.net.xml")
     junction = route_frame(network, ("1000#0", "-1001#0"), "osm").sections[1]
-    assert junction.junction and [way.direction for way in junction.connections] == ["r"] and junction.connections[0].tls
+    assert junction.junction and [way.direction for way in junction.connections] == ["r"]
+    assert junction.connections[0].tls
     out = tmp_path / "run"
     run_main([str(tmp_path / "osm.sumocfg"), "--method", "ladfn", "--filter", "--odometry", "oracle", "--out", str(out),
               "--quiet"])
@@ -106,7 +108,8 @@ def test_the_benchmarks_routes_are_fixed_by_their_seed_and_turn(tmp_path):
 
     nets = junctions.networks(tmp_path / "networks", ROOT)
     first = [junctions.draw(0, k, nets) for k in range(6)]
-    assert first == [junctions.draw(0, k, nets) for k in range(6)] and first != [junctions.draw(1, k, nets) for k in range(6)]
+    assert first == [junctions.draw(0, k, nets) for k in range(6)]
+    assert first != [junctions.draw(1, k, nets) for k in range(6)]
     assert [spec.network for spec in first] == ["grid", "grid", "osm"] * 2
     assert all(any(t in "lr" for t in spec.turns) for spec in first)
     cfg = junctions.write(first[0], nets, tmp_path / "routes")
@@ -194,8 +197,9 @@ def test_ladfn_hands_back_before_a_junction_from_its_own_lane_and_waits_there_fo
 
 
 def test_in_a_turn_the_wheels_turn_no_further_than_the_lateral_limit_allows_at_the_speed():
-    # a path bending at 10 m radius, the car on it at 8 m/s: Stanley asks for more than the limit allows; within a turn the angle is
-    # bounded so that v^2 tan(steer) / wheelbase stays within the limit — checked on the bicycle's own yaw rate
+    # a path bending at 10 m radius, the car on it at 8 m/s: Stanley asks for more than the limit allows; within a
+    # turn the angle is bounded so that v^2 tan(steer) / wheelbase stays within the limit — checked on the bicycle's
+    # own yaw rate
     from ladfn_sumo.config import load_config
     from ladfn_sumo.control.spline import ArcSpline
     from ladfn_sumo.control.vehicle import BicycleState

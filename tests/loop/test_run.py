@@ -24,8 +24,8 @@ def short_scene(tmp_path):
     """A 140 m road with buildings on the left (procedural dressing off), 40 m to drive,
     a car alongside."""
     straight_network(tmp_path, length=140.0)
-    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="24" departLane="0" departSpeed="0"/>',
-           run_length=40.0)
+    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="24" departLane="0" '
+           'departSpeed="0"/>', run_length=40.0)
     (tmp_path / "p.poly.xml").write_text(
         '<additional>'
         + "".join(f'<poly id="b{k}" type="building" shape="{x},10 {x + 12},10 {x + 12},22 {x},22">'
@@ -124,7 +124,8 @@ def test_a_car_that_cannot_brake_ends_the_run_with_a_collision(tmp_path):
 
 
 def _cli(*args):
-    return subprocess.run([sys.executable, "-m", "ladfn_sumo.run", *map(str, args)], capture_output=True, text=True, cwd=ROOT)
+    return subprocess.run([sys.executable, "-m", "ladfn_sumo.run", *map(str, args)], capture_output=True, text=True,
+                          cwd=ROOT)
 
 
 def test_bad_input_stops_with_one_clear_line_and_keeps_earlier_results(short_scene, tmp_path):
@@ -228,7 +229,8 @@ def test_a_reader_that_goes_away_ends_the_run_quietly_as_sigpipe_would(short_sce
     out.mkdir()
     (out / "metrics.json").write_text('{"earlier": true}')
     run = subprocess.Popen([sys.executable, "-m", "ladfn_sumo.run", str(short_scene), "--out", str(out), "--overwrite",
-                            "--record", str(tmp_path / "rec")], stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+                            "--record", str(tmp_path / "rec")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           cwd=ROOT)
     run.stdout.close()  # `| head -0`: the first line it prints (the recording's size) finds no reader
     stderr = run.communicate(timeout=120)[1].decode()
     assert run.returncode == 141 and stderr == "", stderr
@@ -293,7 +295,8 @@ def _walled_scene(tmp_path, shape):
     straight_network(tmp_path, length=140.0)
     routes(tmp_path, "", run_length=60.0)
     (tmp_path / "w.poly.xml").write_text(
-        f'<additional><poly id="wall" type="building" shape="{shape}"><param key="height" value="8"/></poly></additional>')
+        f'<additional><poly id="wall" type="building" shape="{shape}"><param key="height" value="8"/></poly>'
+        '</additional>')
     return write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", "w.poly.xml")
 
 
@@ -303,7 +306,8 @@ def test_driving_into_a_building_ends_the_run_with_a_static_collision(tmp_path):
     the odometry (with the 3-sweep guess loam slides off the road before reaching it)."""
     scene = _walled_scene(tmp_path, "55,-1.5 65,-1.5 65,1.5 55,1.5")
     (tmp_path / "keep.yaml").write_text("world: {overlaps: keep}\n")
-    m = _run(scene, tmp_path / "out", "--method", "stanley", "--odometry", "oracle", "--config", str(tmp_path / "keep.yaml"))
+    m = _run(scene, tmp_path / "out", "--method", "stanley", "--odometry", "oracle", "--config",
+             str(tmp_path / "keep.yaml"))
     assert m["end_reason"] == "collision_static" and m["collision"] is True
     assert m["collided_with"] == "building wall" and m["world_overlaps"] == 1
     assert 32.0 < m["distance_m"] < 38.0  # the front from x = 20 (SUMO's departPos) to the wall at 55

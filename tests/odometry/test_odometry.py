@@ -73,8 +73,8 @@ def _plain_building_scene(tmp_path, side: float = 1.0):
 def test_sharp_edges_land_on_corners_and_poles_not_on_walls_or_ground(tmp_path):
     """Per point, the chance of being picked as a sharp edge: high at the building's
     corners and on the pole (where at most 2 of its few points a ring can be picked),
-    lower on the flat walls, far lower on the ground. (LOAM's unnormalised curvature of a flat wall exceeds 0.1 in ~13 % of
-    points under 2 cm range noise, so a sector with nothing better picks some of them:
+    lower on the flat walls, far lower on the ground. (LOAM's unnormalised curvature of a
+    flat wall exceeds 0.1 in ~13 % of points under 2 cm range noise, so a sector with nothing better picks some of them:
     true of A-LOAM on real VLP-16 data too.)"""
     cfg = _plain_building_scene(tmp_path)
     _, sweeps = _sweeps(cfg, world=WorldConfig(facade_detail=False, dressing="never"))

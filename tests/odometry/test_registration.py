@@ -149,7 +149,8 @@ def _with_preroll(samples, first: bool):
     if not first:
         return samples
     n = len(samples.time)
-    before = ImuSamples(samples.time[:n] - 1.0, samples.gyro[:n], samples.accel[:n], np.ones(n, bool), samples.extrinsic)
+    before = ImuSamples(samples.time[:n] - 1.0, samples.gyro[:n], samples.accel[:n], np.ones(n, bool),
+                        samples.extrinsic)
     return ImuSamples.join([before, samples])
 
 

@@ -34,7 +34,8 @@ def test_the_osm_sample_becomes_a_network_a_world_and_a_finished_run(tmp_path):
     shapes = ET.parse(poly).getroot()
     buildings = [p for p in shapes.iter("poly") if p.get("type") == "building"]
     params = [{q.get("key"): q.get("value") for q in b.iter("param")} for b in buildings]
-    assert len(buildings) == 6 and sum("height" in p for p in params) == 2 and sum("building:levels" in p for p in params) == 2
+    assert len(buildings) == 6 and sum("height" in p for p in params) == 2
+    assert sum("building:levels" in p for p in params) == 2
     assert {p.get("type") for p in shapes.iter("poly")} == {"building", "forest", "park"}
     assert sum(p.get("type") == "natural.tree" for p in shapes.iter("poi")) == 6
     assert sum(p.get("type") == "highway.street_lamp" for p in shapes.iter("poi")) == 16

@@ -39,8 +39,9 @@ def test_a_stretch_has_one_facade_row_at_its_distance_and_nothing_else(tmp_path)
 def test_the_curves_table_and_figure_read_their_rows(tmp_path):
     tool = _tool()
     rows = [{"distance_m": d, "lane": lane, "seed": s, "estimator": "loam", "drift_pct": v, "z_pct": 0.1}
-            for d, lane, s, v in ((22.0, "lane centre", 0, 0.2), (22.0, "lane centre", 1, 0.4), (22.0, "hugging", 0, 0.1),
-                                  (22.0, "hugging", 1, 0.1), (26.0, "lane centre", 0, 50.0), (26.0, "hugging", 0, 0.1))]
+            for d, lane, s, v in ((22.0, "lane centre", 0, 0.2), (22.0, "lane centre", 1, 0.4),
+                                  (22.0, "hugging", 0, 0.1), (22.0, "hugging", 1, 0.1), (26.0, "lane centre", 0, 50.0),
+                                  (26.0, "hugging", 0, 0.1))]
     table = tool.summary_markdown(rows)
     assert "| 22 | loam | 0.30 ± 0.10 | 0.10 ± 0.00 | 3.0x |" in table and "| 26 | loam | 50.00" in table
     tool.figure(tmp_path / "curve.png", rows)

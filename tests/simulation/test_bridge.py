@@ -26,7 +26,8 @@ def curved_scene(tmp_path):
     subprocess.run([sumo_tool("netconvert"), "-n", str(tmp_path / "n.nod.xml"), "-e", str(tmp_path / "n.edg.xml"),
                     "-o", str(tmp_path / "n.net.xml"), "--offset.disable-normalization", "true"], check=True,
                    capture_output=True)
-    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="35" departLane="0" departSpeed="8"/>')
+    routes(tmp_path,
+           '<vehicle id="car" type="car" route="r" depart="0" departPos="35" departLane="0" departSpeed="8"/>')
     return load_scenario(write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml"))
 
 
@@ -108,6 +109,7 @@ def test_same_seed_same_traffic(tiny_scene):
 def test_a_lane_change_duration_is_given_once():
     from pydantic import ValidationError
 
-    assert SumoConfig(lane_change_duration=3).lane_change_duration == 3  # its effect: tests/experiments/test_lane_changes
+    # its effect: tests/experiments/test_lane_changes
+    assert SumoConfig(lane_change_duration=3).lane_change_duration == 3
     with pytest.raises(ValidationError, match="give one of them"):
         SumoConfig(lane_change_duration=3, extra_args=["--lanechange.duration", "2"])

@@ -24,7 +24,8 @@ def _plane_and_box_world(engine: str) -> World:
     builder = SceneBuilder()
     plane = trimesh.Trimesh([[-100, -100, 0], [100, -100, 0], [100, 100, 0], [-100, 100, 0]], [[0, 1, 2], [0, 2, 3]])
     builder.add(plane, Label.ROAD)
-    builder.add(trimesh.creation.box(extents=(4, 6, 10), transform=trimesh.transformations.translation_matrix((20, 0, 5))), Label.BUILDING)
+    builder.add(trimesh.creation.box(extents=(4, 6, 10),
+                                     transform=trimesh.transformations.translation_matrix((20, 0, 5))), Label.BUILDING)
     return World(builder.scene(Layout(Polygon(), Polygon())), CastingConfig(engine=engine))
 
 
@@ -148,7 +149,8 @@ def test_shapes_on_the_road_can_be_refused_or_kept(tmp_path):
     from ladfn_sumo.errors import ScenarioError
 
     network, additional = _road_with_shapes(tmp_path)
-    with pytest.raises(ScenarioError, match=r"p\.poly\.xml: polygon 'over' \(building\) overlaps the drivable road by 25\.0"):
+    with pytest.raises(ScenarioError,
+                       match=r"p\.poly\.xml: polygon 'over' \(building\) overlaps the drivable road by 25\.0"):
         build_static_scene(network, additional, WorldConfig(overlaps="refuse"))
     layout = build_static_scene(network, additional, WorldConfig(overlaps="keep")).layout
     assert {o.action for o in layout.overlaps} == {"kept"}
