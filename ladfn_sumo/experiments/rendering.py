@@ -28,13 +28,14 @@ A key is ``kind:arg:arg...``, optionally ``|spec`` (a format spec for its number
 - ``closeness:DISTANCE:LANE:ESTIMATOR`` the open-loop drift, % of distance (mean over seeds).
 - ``bench:ESTIMATOR`` the loop's real-time factor in bench_loop.txt.
 - ``row:PATH:COLUMN:KEY;KEY...`` a table's cell in a published file: the row whose first
-  cells are the keys, the column by its header.
+  cells are the keys, the column by its header (``|mean``: a "mean +- std" cell's mean).
 
 Blocks: ``headline`` (the README's table); ``estimators:TARGET`` and
 ``paired:TARGET:ESTIMATOR`` (a sweep's tables, from its results.csv);
 ``cells:TARGET[:COL=VALUE,...]`` (a map's cells) and ``grid:TARGET[:COL=VALUE,...]`` (their
 average-drift ratios, a row a band); ``table:PATH[:N]`` (the N-th Markdown table of a
-published file, first by default); ``config`` (every configuration key); ``made:TARGET`` (the commands that make a
+published file, first by default); ``text:PATH`` (a published file whole, as a code block);
+``config`` (every configuration key); ``made:TARGET`` (the commands that make a
 folder, with a link to its manifest).
 """
 
@@ -206,7 +207,8 @@ def row(source: Source, spec: str, relative: str, column: str, keys: str) -> str
         if header is None:
             header = cells
         elif cells[:len(wanted)] == wanted and column in header:
-            return cells[header.index(column)]
+            found = cells[header.index(column)]
+            return found.split(" +- ")[0] if spec == "mean" else found  # "mean": a "mean +- std" cell's mean
     raise RenderError(f"{relative}: no row {wanted} with a column {column!r}")
 
 
@@ -244,6 +246,11 @@ def table(source: Source, page: Path, relative: str, which: str = "1") -> str:
     if len(tables) < int(which):
         raise RenderError(f"{relative}: has {len(tables)} tables, not {which}")
     return tables[int(which) - 1]
+
+
+def text(source: Source, page: Path, relative: str) -> str:
+    """A published text file whole, as a code block."""
+    return "```\n" + source.text(relative).rstrip("\n") + "\n```\n"
 
 
 def config(source: Source, page: Path) -> str:
@@ -312,8 +319,8 @@ def grid(source: Source, page: Path, target: str, where: str = "") -> str:
     return "\n".join(lines) + "\n"
 
 
-BLOCKS = {"headline": headline, "grid": grid, "table": table, "config": config, "made": made, "estimators": estimators,
-          "paired": paired, "cells": cells}
+BLOCKS = {"headline": headline, "grid": grid, "table": table, "text": text, "config": config, "made": made,
+          "estimators": estimators, "paired": paired, "cells": cells}
 
 
 def block(source: Source, key: str, page: Path) -> str:
