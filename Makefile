@@ -36,7 +36,7 @@ $(COMPILED): $(STAMP) $(KERNELS)
 	touch $(COMPILED)
 
 run: setup
-	$(PY) -m ladfn_sumo.run scenarios/scene3.sumocfg --out results/scene3
+	$(PY) -m ladfn_sumo.run scenarios/scene3.sumocfg --out results/scene3 --overwrite
 
 test: setup
 	$(PY) -m ruff check .
