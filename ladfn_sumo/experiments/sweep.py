@@ -169,22 +169,21 @@ def run_job_safely(job: Job, out: Path) -> tuple[Job, dict | None, str | None]:
     return job, None, error
 
 
-def done(job: Job, out: Path) -> bool:
-    return (out / job.folder / "metrics.json").is_file()
-
-
 def job_inputs(job: Job, scenes: dict | None = None) -> tuple[str, str]:
     """(scene digest, configuration digest) of the run ``job`` would make; ``scenes``
     caches the scene digests by path."""
-    import yaml
-
-    from ladfn_sumo.config import dump_config
     from ladfn_sumo.experiments.provenance import config_digest, scene_digest
 
     scenes = {} if scenes is None else scenes
     if job.scenario not in scenes:
         scenes[job.scenario] = scene_digest(job.scenario)
-    return scenes[job.scenario], config_digest(yaml.safe_load(dump_config(job_config(job))))
+    return scenes[job.scenario], config_digest(job_config(job).model_dump(mode="json"))
+
+
+def _held(folder: Path) -> dict:
+    """A run folder's inputs.json ({} where it has none: a run made before it was written)."""
+    path = folder / "inputs.json"
+    return json.loads(path.read_text()) if path.is_file() else {}
 
 
 def pending(all_jobs: list[Job], out: Path) -> list[Job]:
@@ -204,7 +203,7 @@ def pending(all_jobs: list[Job], out: Path) -> list[Job]:
             todo.append(job)
             continue
         scene, config = job_inputs(job, scenes)
-        held = json.loads((folder / "inputs.json").read_text()) if (folder / "inputs.json").is_file() else {}
+        held = _held(folder)
         made = yaml.safe_load((folder / "config.yaml").read_text()) if (folder / "config.yaml").is_file() else {}
         if config_digest(made or {}) != config or held.get("scene", scene) != scene:
             wrong.append(folder)
@@ -227,8 +226,8 @@ def reuse(todo: list[Job], out: Path, base: Path) -> list[Job]:
     left, scenes = [], {}
     for job in todo:
         source = base / job.folder
-        held = json.loads((source / "inputs.json").read_text()) if (source / "inputs.json").is_file() else None
-        same = held is not None and (source / "metrics.json").is_file() and job.commit and \
+        held = _held(source)
+        same = bool(held) and (source / "metrics.json").is_file() and job.commit and \
             not job.commit.endswith(DIRTY) and held.get("commit") == job.commit and \
             (held.get("scene"), held.get("config")) == job_inputs(job, scenes)
         if not same:
@@ -250,8 +249,7 @@ def collect(all_jobs: list[Job], out: Path) -> list[dict]:
         path = out / job.folder / "metrics.json"
         if path.is_file():
             m = json.loads(path.read_text())
-            inputs = out / job.folder / "inputs.json"
-            held = json.loads(inputs.read_text()) if inputs.is_file() else {}
+            held = _held(out / job.folder)
             rows.append({**{k: m.get(k) for k in COLUMNS}, "label": job.label, "scene": job.scene,
                          "odometry": job.odometry, "commit": held.get("commit"),
                          "reused_from": held.get("reused_from")})
