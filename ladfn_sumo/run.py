@@ -49,7 +49,7 @@ from ladfn_sumo.errors import (
     interrupted,
     interruptible,
 )
-from ladfn_sumo.odometry.names import ESTIMATORS, estimator_settings
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES, estimator_settings
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -63,6 +63,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         help="loam: the LOAM-style estimator with the car's IMU (default); loam-lidar: the paper's "
                              "LIDAR-only LOAM; loam-gyro: with the gyro only; kiss: KISS-ICP, for comparison; "
                              "oracle: the true pose (no drift: the planner's own closed-loop behaviour)")
+    parser.add_argument("--judge", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
+                        help="estimators that register the same sweeps beside the driving one and never steer "
+                             "(odometry.judges): each writes est_NAME.tum, its drift in metrics.json and trace.csv; "
+                             f"one or more of {', '.join(JUDGES)}")
     parser.add_argument("--policy", choices=["ppo", "greedy", "keep-lane"], default=None,
                         help="who picks ladfn's waypoints: the PPO model (default), or the MDP's greedy "
                              "one-step lookahead or keep-lane baseline")
@@ -92,6 +96,8 @@ def overrides(args: argparse.Namespace) -> dict:
         chosen["lidar"]["range"] = args.lidar_range
     if args.odometry is not None:
         chosen["odometry"] = estimator_settings(args.odometry)
+    if args.judge is not None:
+        chosen["odometry"]["judges"] = args.judge
     if args.policy is not None:
         chosen["planner"]["policy"] = args.policy
     return {k: v for k, v in chosen.items() if v}
@@ -150,6 +156,9 @@ def run(args: argparse.Namespace) -> dict:
     print(f"  average drift {m['avg_drift_m']:.3f} m, final drift {m['final_drift_m']:.3f} m, "
           f"final yaw offset {m['yaw_offset_deg']:.2f} deg, APE RMSE {m['ape_rmse_m']:.3f} m "
           f"({m['ape_xy_rmse_m']:.3f} m in xy)")
+    for judge, j in m.get("judges", {}).items():
+        print(f"  judged by {judge}: average drift {j['avg_drift_m']:.3f} m, final drift {j['final_drift_m']:.3f} m, "
+              f"final yaw offset {j['yaw_offset_deg']:.2f} deg" + (" (it lost the motion)" if j["lost"] else ""))
     return m
 
 

@@ -26,15 +26,17 @@ import numpy as np
 from ladfn_sumo.config import load_config
 from ladfn_sumo.errors import check_numbers
 from ladfn_sumo.loop import ClosedLoop
-from ladfn_sumo.odometry.base import ESTIMATORS, estimator_settings
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES, estimator_settings
 from ladfn_sumo.simulation.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
-STAGES = ["sumo", "world", "body", "lidar", "features", "odometry", "planner", "control", "record"]
+STAGES = ["sumo", "world", "body", "lidar", "features", "odometry", "judges", "planner", "control", "record"]
 
 
-def bench(scenario: Path, method: str, estimator: str, seed: int) -> tuple[dict, float, float, int, dict]:
-    config = load_config(None, {"run": {"method": method, "seed": seed}, "odometry": estimator_settings(estimator)})
+def bench(scenario: Path, method: str, estimator: str, seed: int,
+          judges: tuple[str, ...] = ()) -> tuple[dict, float, float, int, dict]:
+    odometry = {**estimator_settings(estimator), "judges": list(judges)}
+    config = load_config(None, {"run": {"method": method, "seed": seed}, "odometry": odometry})
     loop = ClosedLoop(load_scenario(scenario), config)
     start = time.perf_counter()
     result = loop.run()
@@ -51,6 +53,8 @@ def main() -> None:
     parser.add_argument("--method", choices=["stanley", "ladfn"], default="ladfn")
     parser.add_argument("--estimators", nargs="+", choices=[e for e in ESTIMATORS if e != "oracle"],
                         default=["loam"], help="each one whole run, side by side (default: loam, the loop's)")
+    parser.add_argument("--judges", nargs="+", choices=list(JUDGES), default=[], metavar="NAME",
+                        help="each estimator also run with these judging estimators, side by side: their cost")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     check_numbers(args, seed=(">=", 0))
@@ -65,6 +69,10 @@ def main() -> None:
                       f"{ms.mean():.1f} | {simulated / wall:.2f}x |")
         return
     runs = {name: bench(args.scenario, args.method, name, args.seed) for name in args.estimators}
+    if args.judges:  # the same runs with the judges beside: the drive is the same, the cost is theirs
+        runs.update({f"{name} judged by {' and '.join(args.judges)}": bench(args.scenario, args.method, name,
+                                                                            args.seed, tuple(args.judges))
+                     for name in args.estimators})
     for name, (_, simulated, wall, n, counts) in runs.items():
         work = ", ".join(f"{v / n:.2f} {k}" for k, v in counts.items())
         print(f"{args.scenario.name}, {args.method}, {name}: {n} ticks, {simulated:.1f} s simulated, "

@@ -30,6 +30,7 @@ registration time per sweep (median and p90 over all sweeps) [ms].
     python tools/calibrate_odometry.py [--seeds 3] [--jobs 2] [--backends loam-lidar kiss]
     python tools/calibrate_odometry.py --backends loam-lidar --variant last-sweep:motion_window=1 --seeds 1
     python tools/calibrate_odometry.py --backends loam-lidar --ramp 0 --seeds 1          # start at speed
+    python tools/calibrate_odometry.py --backends kiss --variant kiss-double:kiss.sparse=false   # KISS-ICP two ways
 """
 
 from __future__ import annotations
@@ -70,8 +71,8 @@ COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
 
 def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: list[str]) -> dict[str, dict]:
     """Name -> OdometryConfig fields: the estimators named (``odometry.base.ESTIMATORS``),
-    then each variant ``name:key=value,key=value`` of the paper's LIDAR-only loam (checked
-    here, before any drive)."""
+    then each variant ``name:key=value,key=value`` of the paper's LIDAR-only loam, or of
+    KISS-ICP where its keys are ``kiss.KEY`` (checked here, before any drive)."""
     from pydantic import ValidationError
 
     from ladfn_sumo.odometry.base import OdometryConfig, estimator_settings
@@ -82,7 +83,11 @@ def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: l
         items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
         if not name or not items or any(len(item) != 2 for item in items):
             parser.error(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
-        settings = estimator_settings("loam-lidar", loam={key: yaml.safe_load(value) for key, value in items})
+        values = {key: yaml.safe_load(value) for key, value in items}
+        if all(key.startswith("kiss.") for key in values):
+            settings = {**estimator_settings("kiss"), "kiss": {key[5:]: value for key, value in values.items()}}
+        else:
+            settings = estimator_settings("loam-lidar", loam=values)
         try:
             OdometryConfig(**settings)
         except ValidationError as err:

@@ -27,7 +27,7 @@ from ladfn_sumo.errors import LadfnError, fail, interruptible
 from ladfn_sumo.experiments import backends, junctions, sweep
 from ladfn_sumo.experiments.provenance import source_commit
 from ladfn_sumo.loop.route import LATERAL_LIMIT
-from ladfn_sumo.odometry.names import ESTIMATORS
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -36,6 +36,10 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--seed", type=int, default=0, help="the routes' seed (route k from default_rng([seed, k]))")
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
     parser.add_argument("--odometry", nargs="+", default=["oracle", "loam"], choices=list(ESTIMATORS))
+    parser.add_argument("--judges", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
+                        help="estimators that register every run's sweeps beside the driving one and never steer "
+                             "(odometry.judges): the summaries give the paired ratios as each judge measured the "
+                             f"drift; one or more of {', '.join(JUDGES)}")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes, one SUMO each")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "junctions")
     parser.add_argument("--config", type=Path, default=None, metavar="FILE",
@@ -52,7 +56,7 @@ def parse(argv=None) -> argparse.Namespace:
     if args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out}: is a file; give a folder")
     try:
-        args.settings = sweep.read_settings(args.config)
+        args.settings = sweep.read_settings(args.config, args.judges)
     except LadfnError as err:
         fail(str(err))
     return args

@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 from ladfn_sumo.errors import LadfnError, check_numbers, fail, interrupted, interruptible
 from ladfn_sumo.experiments import backends, regime, sweep
-from ladfn_sumo.odometry.names import ESTIMATORS
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES
 
 CELL_COLUMNS = ("world", "band", "traffic", "estimator", "pair", "scenes", "stanley_final_pct", "ratio_avg",
                 "low_avg", "high_avg", "ratio_final", "low_final", "high_final", "pairs", "departures_stanley",
@@ -67,6 +67,10 @@ def parse(argv=None) -> argparse.Namespace:
                              "along the whole run and nothing else, the closeness curve's world")
     parser.add_argument("--estimators", nargs="+", choices=list(ESTIMATORS), default=["loam", "loam-lidar"],
                         help="with the car's IMU (loam) and LIDAR-only (loam-lidar) by default")
+    parser.add_argument("--judges", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
+                        help="estimators that register every run's sweeps beside the driving one and never steer "
+                             "(odometry.judges): the summaries give the paired ratios as each judge measured the "
+                             f"drift; one or more of {', '.join(JUDGES)}")
     parser.add_argument("--jobs", type=int, default=None,
                         help="local: worker processes, one SUMO each (default 2); ray: runs in flight at once "
                              "(default 0: as many as the cluster's CPUs take)")
@@ -99,7 +103,7 @@ def parse(argv=None) -> argparse.Namespace:
     if args.reuse is not None and not (args.reuse / "runs").is_dir():
         fail(f"--reuse {args.reuse}: holds no map's runs (no runs/ folder); give a map's --out")
     try:
-        args.settings = sweep.read_settings(args.config)
+        args.settings = sweep.read_settings(args.config, args.judges)
     except LadfnError as err:
         fail(str(err))
     return args
@@ -108,7 +112,9 @@ def parse(argv=None) -> argparse.Namespace:
 def report(out: Path, cells: list, estimators, seed: int, scenes: int, run: tuple[float, float]) -> list[dict]:
     """The map's cells.csv, summary.md and heatmap.png from its results.csv; returns its rows."""
     rows = sweep.read_csv(out / "results.csv")
-    table = [c for cell in cells for estimator in estimators for c in regime.summarise(cell, rows, estimator)]
+    judged = {e: sweep.judges([r for r in rows if r["odometry"] == e]) for e in estimators}
+    table = [c for cell in cells for estimator in estimators for judge in ["", *judged[estimator]]
+             for c in regime.summarise(cell, rows, estimator, judge)]
     with open(out / "cells.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=CELL_COLUMNS)
         writer.writeheader()

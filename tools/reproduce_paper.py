@@ -19,7 +19,8 @@ dependencies installed.
 
 Writes OUT/results.csv (a row a run), OUT/summary.md (the estimators side by side, then for
 each: mean +- std over seeds, LADFN/Stanley ratios, paired ratios with bootstrap intervals) and
-OUT/comparison.png/.pdf (the first estimator; comparison_<estimator>.png for the others).
+OUT/comparison.png/.pdf (the first estimator; comparison_<estimator>.png for the others, and
+comparison_<judge>_judging_<estimator>.png for each judge, --judges).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 from ladfn_sumo.errors import LadfnError, check_numbers, fail, interruptible
 from ladfn_sumo.experiments import backends, sweep
-from ladfn_sumo.odometry.names import ESTIMATORS
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -47,6 +48,10 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--odometry", nargs="+", default=["loam", "loam-lidar"], choices=list(ESTIMATORS),
                         help="the estimators, each on the same scenes and seeds: loam (with the car's IMU), "
                         "loam-lidar (the paper's, LIDAR-only), loam-gyro, kiss (default: loam loam-lidar)")
+    parser.add_argument("--judges", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
+                        help="estimators that register every run's sweeps beside the driving one and never steer "
+                             "(odometry.judges): the summaries give the paired ratios as each judge measured the "
+                             f"drift; one or more of {', '.join(JUDGES)}")
     parser.add_argument("--jobs", type=int, default=None,
                         help="local: worker processes, one SUMO each (default 2); ray: runs in flight at once, "
                              "one CPU each (default 0: as many as the cluster's CPUs take)")
@@ -92,7 +97,7 @@ def parse(argv=None) -> argparse.Namespace:
         except LadfnError as err:
             fail(str(err))
     try:
-        args.settings = sweep.read_settings(args.config)
+        args.settings = sweep.read_settings(args.config, args.judges)
     except LadfnError as err:
         fail(str(err))
     return args
@@ -137,12 +142,15 @@ def report(out: Path, methods, ranges) -> list[dict]:
     from ladfn_sumo.experiments.plots import comparison_figure
 
     rows = sweep.read_csv(out / "results.csv")
-    sections = [sweep.estimators_markdown(rows)] if len(sweep.by_estimator(rows)) > 1 else []
-    for k, (estimator, subset) in enumerate(sweep.by_estimator(rows).items()):
+    views = [(estimator, subset) for estimator, subset in sweep.by_estimator(rows).items()]
+    views += [(f"{judge} judging {estimator}", sweep.judged_rows(subset, judge)) for estimator, subset in views
+              for judge in sweep.judges(subset)]
+    sections = [sweep.estimators_markdown(rows)] if len(views) > 1 else []
+    for k, (name, subset) in enumerate(views):  # each estimator's drives, then each as a judge measured them
         summary = sweep.summarise(subset)
-        sections.append(f"## {estimator}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
+        sections.append(f"## {name}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
                         sweep.paired_markdown(subset))
-        figure = out / ("comparison.png" if k == 0 else f"comparison_{estimator}.png")
+        figure = out / ("comparison.png" if k == 0 else f"comparison_{name.replace(' ', '_')}.png")
         comparison_figure(figure, summary, [m for m in sweep.METHODS if m in methods], ranges)
     (out / "summary.md").write_text("\n".join(sections))
     return rows

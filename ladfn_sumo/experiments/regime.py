@@ -108,9 +108,12 @@ def jobs(cell: Cell, scenes: dict[str, Path], estimators, threads: int = 0, sett
             for estimator in estimators for label in cell.methods]
 
 
-def summarise(cell: Cell, rows: list[dict], estimator: str) -> list[dict]:
-    """The cell's figures for one estimator, a dict per pair (unfiltered; + F where there is traffic)."""
+def summarise(cell: Cell, rows: list[dict], estimator: str, judge: str = "") -> list[dict]:
+    """The cell's figures for one estimator, a dict per pair (unfiltered; + F where there is
+    traffic); with ``judge``, its drives as that judging estimator measured them."""
     rows = [r for r in rows if r["odometry"] == estimator and r["scene"].startswith(cell.name + "_")]
+    if judge:
+        rows, estimator = sweep.judged_rows(rows, judge), f"{judge} judging {estimator}"
     out = []
     for pair, (base, ladfn) in (("no filter", UNFILTERED), ("+F", ("Vanilla Stanley + F", "LADFN + F"))):
         if base not in cell.methods:

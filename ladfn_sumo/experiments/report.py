@@ -43,6 +43,9 @@ def write_results(out: Path, result, config_text: str, inputs: dict) -> Path:
         (stage / "inputs.json").write_text(json.dumps(inputs, indent=2, sort_keys=True) + "\n")
         (stage / "gt.tum").write_text(tum_text(result.times, result.gt))
         (stage / "est.tum").write_text(tum_text(result.times, result.est))
+        judged = tuple(f"est_{name}.tum" for name in result.judges)  # a judging estimator's trajectory each
+        for name, poses in result.judges.items():
+            (stage / f"est_{name}.tum").write_text(tum_text(result.times, poses))
         write_trace(stage / "trace.csv", result.trace)
         trajectory_plot(stage / "trajectory.png", result)
         drift_plot(stage / "drift.png", result)
@@ -53,7 +56,7 @@ def write_results(out: Path, result, config_text: str, inputs: dict) -> Path:
             timing["odometry_work"] = result.work
         (stage / "timing.json").write_text(json.dumps(timing, indent=2) + "\n")
         (stage / "metrics.json").write_text(json.dumps(result.metrics, indent=2, sort_keys=True) + "\n")
-        _commit(stage, out, FILES)
+        _commit(stage, out, FILES[:-1] + judged + FILES[-1:])
     finally:
         shutil.rmtree(stage, ignore_errors=True)
     return out

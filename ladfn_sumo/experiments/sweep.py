@@ -36,6 +36,7 @@ COLUMNS = ("scene", "label", "method", "filter", "lidar_range_m", "seed", "odome
            "yaw_offset_deg", "ape_rmse_m", "distance_m", "collision", "end_reason", "duration_s",
            "after_start_avg_drift_m", "after_start_final_drift_m", "collided_with", "world_overlaps", "ape_xy_rmse_m",
            "commit", "reused_from")  # the run's provenance (its inputs.json): the code's commit, a base it came from
+JUDGED = ("avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_xy_rmse_m", "lost")  # a judge's, as judge_<name>_<key>
 FLOATS = ("lidar_range_m", "avg_drift_m", "final_drift_m", "yaw_offset_deg", "ape_rmse_m", "distance_m", "duration_s",
           "after_start_avg_drift_m", "after_start_final_drift_m", "ape_xy_rmse_m")
 DEPARTURE = "road departure"  # the end_reason of a run that left the road
@@ -71,18 +72,25 @@ def jobs(scenarios: list[Path], labels, ranges, seeds: int, odometries, threads:
             for s in scenarios for odo in odometries for label in labels for r in ranges for seed in range(seeds)]
 
 
-def read_settings(path: Path | None) -> str:
+def read_settings(path: Path | None, judges: list[str] | None = None) -> str:
     """A ``--config`` file as the sweep's ``settings``: checked whole as a run configuration (a
     ConfigError naming the file), then written back canonically, so the same settings are the
-    same text whatever the file's comments and order. None: the defaults, ""."""
-    if path is None:
+    same text whatever the file's comments and order; ``judges`` (``--judges``) go on top as
+    ``odometry.judges``. None and no judges: the defaults, ""."""
+    if path is None and not judges:
         return ""
     import yaml
 
-    from ladfn_sumo.config import load_config
+    from ladfn_sumo.config import layered, load_config
 
-    load_config(path)
-    return yaml.safe_dump(yaml.safe_load(Path(path).read_text()) or {}, sort_keys=True)
+    data = {}
+    if path is not None:
+        load_config(path)
+        data = yaml.safe_load(Path(path).read_text()) or {}
+    if judges:
+        data = layered(data, {"odometry": {"judges": list(judges)}})
+        load_config(None, data)
+    return yaml.safe_dump(data, sort_keys=True)
 
 
 def claim_settings(out: Path, settings: str, flag: str = "--config") -> None:
@@ -250,18 +258,40 @@ def collect(all_jobs: list[Job], out: Path) -> list[dict]:
         if path.is_file():
             m = json.loads(path.read_text())
             held = _held(out / job.folder)
+            judged = {f"judge_{name}_{key}": figures[key] for name, figures in m.get("judges", {}).items()
+                      for key in JUDGED}
             rows.append({**{k: m.get(k) for k in COLUMNS}, "label": job.label, "scene": job.scene,
                          "odometry": job.odometry, "commit": held.get("commit"),
-                         "reused_from": held.get("reused_from")})
+                         "reused_from": held.get("reused_from"), **judged})
     return rows
 
 
 def write_csv(rows: list[dict], path: Path) -> None:
+    """A row a run: COLUMNS, then the judging estimators' figures where runs have them."""
+    columns = COLUMNS + tuple(dict.fromkeys(k for row in rows for k in row if k.startswith("judge_")))
     with open(path, "w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer = csv.DictWriter(handle, fieldnames=columns)
         writer.writeheader()
         for row in rows:
-            writer.writerow({k: row.get(k) for k in COLUMNS})
+            writer.writerow({k: row.get(k) for k in columns})
+
+
+def judged_rows(rows: list[dict], judge: str) -> list[dict]:
+    """The rows as judge ``judge`` measured their drives: its drift, yaw offset and APE in the
+    drift columns (the drives themselves — how they ended, their distance — as they were; no
+    after-start figures). Every summary of rows is then a summary of the judged drives."""
+    out = []
+    for row in rows:
+        judged = {key: row.get(f"judge_{judge}_{key}", float("nan")) for key in JUDGED if key != "lost"}
+        out.append({**row, **judged, "after_start_avg_drift_m": float("nan"),
+                    "after_start_final_drift_m": float("nan")})
+    return out
+
+
+def judges(rows: list[dict]) -> list[str]:
+    """The judging estimators the rows hold figures of, in order."""
+    return list(dict.fromkeys(k[len("judge_"):-len("_avg_drift_m")] for row in rows for k in row
+                              if k.startswith("judge_") and k.endswith("_avg_drift_m")))
 
 
 def read_csv(path: Path) -> list[dict]:
@@ -275,6 +305,10 @@ def read_csv(path: Path) -> list[dict]:
         row["filter"] = str(row["filter"]).lower() == "true"
         row["world_overlaps"] = int(row["world_overlaps"]) if row.get("world_overlaps") else None  # older files: none
         row["collided_with"] = row.get("collided_with") or None
+        for key in [k for k in row if k.startswith("judge_")]:  # a judging estimator's figures (empty: none)
+            value = row[key]
+            row[key] = (str(value).lower() == "true") if key.endswith("_lost") else \
+                (float(value) if value not in (None, "") else float("nan"))
     return rows
 
 
@@ -362,37 +396,50 @@ def by_estimator(rows: list[dict]) -> dict[str, list[dict]]:
 
 
 def estimators_markdown(rows: list[dict]) -> str:
-    """The estimators side by side: over all scenes, each pair's paired ratios (units: scenes)."""
+    """The estimators side by side: over all scenes, each pair's paired ratios (units: scenes);
+    beside each driving estimator, each estimator that judged its drives (the same pairs of
+    drives, the drift the judge measured along them)."""
+    judging = "; \"J judging E\": the drives on estimator E, their drift as judging estimator J measured it on " \
+        "the same sweeps" if judges(rows) else ""
     lines = ["Paired ratios Stanley / LADFN over all scenes, each estimator (> 1: LADFN drifts less; 95 % bootstrap "
              "interval, resampling scenes) over the pairs in which both runs reached the goal, and Vanilla Stanley's "
-             "median final drift as % of the distance.", "",
+             f"median final drift as % of the distance{judging}.", "",
              "| estimator | pair | pairs | avg drift | final drift | after-start final drift | Stanley final drift % "
              "(median) | departures Stanley / LADFN | collisions Stanley / LADFN |",
              "|---|---|---|---|---|---|---|---|---|"]
     for estimator, subset in by_estimator(rows).items():
-        by_metric = {m: paired_log_ratios(subset, m) for m in ("avg_drift_m", "final_drift_m",
-                                                               "after_start_final_drift_m")}
-        for pair, prefix in (("no filter", "Vanilla Stanley"), ("+F", "Vanilla Stanley + F")):
-            keys = [k for k in by_metric["avg_drift_m"] if k[1] == pair]
-            if not keys:
-                continue
-            cells = []
-            for m in by_metric:
-                ratio, low, high = bootstrap_ratio([by_metric[m].get(k, []) for k in keys])
-                cells.append(f"{ratio:.2f}x [{low:.2f}, {high:.2f}]" if np.isfinite(low) else f"{ratio:.2f}x")
-            base = [100.0 * r["final_drift_m"] / r["distance_m"] for r in subset
-                    if r["label"] == prefix and r["distance_m"]]
-            label = prefix.replace("Vanilla Stanley", "LADFN")
-            pair_rows = [r for r in subset if r["label"] in (prefix, label)]
-            departures = " / ".join(str(sum(r["label"] == who and r.get("end_reason") == DEPARTURE for r in pair_rows))
-                                    for who in (prefix, label))
-            collisions = " / ".join(str(sum(r["label"] == who and bool(r["collision"]) for r in pair_rows))
-                                    for who in (prefix, label))
-            count = sum(len(by_metric["avg_drift_m"][k]) for k in keys)
-            median = f"{np.median(base):.2f}" if base else "—"
-            lines.append(f"| {estimator} | {pair} | {count} | " + " | ".join(cells) +
-                         f" | {median} | {departures} | {collisions} |")
+        lines += _estimator_rows(estimator, subset)
+        for judge in judges(subset):
+            lines += _estimator_rows(f"{judge} judging {estimator}", judged_rows(subset, judge))
     return "\n".join(lines) + "\n"
+
+
+def _estimator_rows(name: str, subset: list[dict]) -> list[str]:
+    """The table rows of one estimator's figures, each pair."""
+    by_metric = {m: paired_log_ratios(subset, m) for m in ("avg_drift_m", "final_drift_m", "after_start_final_drift_m")}
+    out = []
+    for pair, base_label in (("no filter", "Vanilla Stanley"), ("+F", "Vanilla Stanley + F")):
+        keys = [k for k in by_metric["avg_drift_m"] if k[1] == pair]
+        if not keys:
+            continue
+        cells = []
+        for m in by_metric:
+            ratio, low, high = bootstrap_ratio([by_metric[m].get(k, []) for k in keys])
+            cells.append(f"{ratio:.2f}x [{low:.2f}, {high:.2f}]" if np.isfinite(low) else
+                         f"{ratio:.2f}x" if np.isfinite(ratio) else "—")
+        base = [100.0 * r["final_drift_m"] / r["distance_m"] for r in subset
+                if r["label"] == base_label and r["distance_m"]]
+        label = base_label.replace("Vanilla Stanley", "LADFN")
+        pair_rows = [r for r in subset if r["label"] in (base_label, label)]
+        departures = " / ".join(str(sum(r["label"] == who and r.get("end_reason") == DEPARTURE for r in pair_rows))
+                                for who in (base_label, label))
+        collisions = " / ".join(str(sum(r["label"] == who and bool(r["collision"]) for r in pair_rows))
+                                for who in (base_label, label))
+        count = sum(len(by_metric["avg_drift_m"][k]) for k in keys)
+        median = f"{np.median(base):.2f}" if base else "—"
+        out.append(f"| {name} | {pair} | {count} | " + " | ".join(cells)
+                   + f" | {median} | {departures} | {collisions} |")
+    return out
 
 
 def paired_markdown(rows: list[dict]) -> str:

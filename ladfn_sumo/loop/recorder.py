@@ -18,7 +18,7 @@ from ladfn_sumo.cosim import Tick
 from ladfn_sumo.geometry import transform_points, voxel_keys, voxel_pick
 from ladfn_sumo.loop.judge import Verdict
 from ladfn_sumo.loop.stages import Command, Estimate, lap
-from ladfn_sumo.metrics import after_start, drift_metrics, drift_over_time
+from ladfn_sumo.metrics import after_start, drift_metrics, drift_over_time, path_length
 from ladfn_sumo.simulation.network import RouteFrame
 from ladfn_sumo.world.labels import Label
 from ladfn_sumo.world.parts import Layout
@@ -41,6 +41,8 @@ TRACE = {
     "y_c": "the planner's feature centroid from this sweep's edges (paper's y_c; + = left)",
     "gap_m": "smallest box-to-box gap to a vehicle [m] (empty: none)",
 }
+# and, a judging estimator (odometry.judges) each, xy_error_<name>_m: |its estimate - truth| in the ground plane [m]
+LOST = 0.25  # a judge whose xy error exceeds this share of the distance driven (past 20 m) has lost the motion
 
 
 @dataclass
@@ -60,6 +62,7 @@ class RunResult:
     trace: dict[str, np.ndarray] = field(default_factory=dict)  # per tick, TRACE's columns (trace.csv)
     junctions: tuple = ()  # the areas (shapely polygons) of the junctions the route crosses
     work: dict[str, int] = field(default_factory=dict)  # the estimator's counted work (loam: deskew rounds, pairings)
+    judges: dict[str, np.ndarray] = field(default_factory=dict)  # each judging estimator's (n, 4, 4) poses
 
 
 class Recorder:
@@ -74,6 +77,7 @@ class Recorder:
         self._map: list[np.ndarray] = []  # points of voxels not mapped before
         self._mapped = np.zeros(0, dtype=np.int64)  # sorted voxel keys of the map
         self._clock: list[tuple[float, dict]] = [(time.perf_counter(), {})]  # wall clock and stage totals a tick
+        self.judge_poses: dict[str, list[np.ndarray]] = {name: [] for name in config.odometry.judges}
 
     def add(self, t: float, tick: Tick, seen: Estimate, car: BicycleState, command: Command) -> None:
         """One tick: its poses, traffic, trace values and (every MAP_EVERY-th) map points."""
@@ -81,6 +85,8 @@ class Recorder:
         self.times.append(t)
         self.gt.append(seen.truth)
         self.est.append(seen.pose.copy())
+        for name, pose in seen.judge_poses:
+            self.judge_poses[name].append(pose.copy())
         self.gt_xy.append((car.x, car.y))
         self.est_xy.append(seen.box[:2])
         for v in tick.traffic:
@@ -115,7 +121,9 @@ class Recorder:
                    "xy_error_m": drift_over_time(gt, est), "yaw_error_deg": yaw_error}
         for name in TRACE.keys() - columns.keys():  # the rest were measured tick by tick
             columns[name] = np.array([row.get(name, np.nan) for row in self._rows], dtype=float)
-        return {name: columns[name] for name in TRACE}
+        judged = {f"xy_error_{name}_m": drift_over_time(gt, np.asarray(poses))
+                  for name, poses in self.judge_poses.items()}
+        return {**{name: columns[name] for name in TRACE}, **judged}
 
     def _map_add(self, points: np.ndarray) -> None:
         """The first point of each voxel not mapped yet (what is mapped stays put)."""
@@ -158,10 +166,22 @@ class Recorder:
         })
         if signals and self.frame.junctions:  # a route through junctions: what its signals asked and got
             metrics.update(signals)
+        judges = {name: np.asarray(poses) for name, poses in self.judge_poses.items()}
+        if judges:
+            metrics["judges"] = {name: judged_metrics(gt, poses) for name, poses in judges.items()}
         points = np.vstack(self._map) if self._map else np.zeros((0, 3))
         return RunResult(metrics, np.asarray(self.times), gt, est, np.asarray(self.gt_xy), np.asarray(self.est_xy),
                          self.traffic, points, dict(self.timing), self.layout, self.ego_id, self.stage_ticks(),
-                         self.trace_columns(gt, est), self.frame.junctions, dict(work or {}))
+                         self.trace_columns(gt, est), self.frame.junctions, dict(work or {}), judges)
+
+
+def judged_metrics(gt: np.ndarray, poses: np.ndarray) -> dict:
+    """A judging estimator's drift metrics on the drive (the paper's, APE) and whether it lost
+    the motion (``LOST``: its error then measures its own failure, not the path)."""
+    metrics = drift_metrics(gt, poses).as_dict()
+    along = path_length(gt)
+    metrics["lost"] = bool(np.any((drift_over_time(gt, poses) > LOST * along) & (along > 20.0)))
+    return metrics
 
 
 def estimator_name(config: RunConfig) -> str:

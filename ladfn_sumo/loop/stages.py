@@ -33,7 +33,7 @@ from ladfn_sumo.loop.route import (
     stop_speed,
 )
 from ladfn_sumo.odometry import features
-from ladfn_sumo.odometry.base import make_odometry
+from ladfn_sumo.odometry.base import make_judges, make_odometry
 from ladfn_sumo.odometry.filtering import drop_vehicles
 from ladfn_sumo.planning.mdp import PlannerState
 from ladfn_sumo.planning.planner import PlannerConfig
@@ -68,6 +68,7 @@ class Estimate:
     world_sensor: np.ndarray  # 4x4 estimated sensor pose, world
     scan: Scan | None  # the sweep as the odometry received it (+F: without vehicle points); None before the first
     y_c: float  # the paper's feature centroid of this sweep's edges, in [-1, 1]
+    judge_poses: tuple[tuple[str, np.ndarray], ...] = ()  # each judging estimator's 4x4 sensor pose: never steers
 
     @staticmethod
     def at_rest(box: VehicleBox) -> "Estimate":
@@ -79,6 +80,7 @@ class Estimator:
     def __init__(self, config: RunConfig, timing: dict) -> None:
         self.truth = np.eye(4)  # the true sensor pose in the odometry frame, this tick (the oracle's)
         self.odometry = make_odometry(config.odometry, config.lidar, truth=lambda: self.truth)
+        self.judges = make_judges(config.odometry, config.lidar)  # on the same sweeps, each its own state
         self.filter = config.run.filter
         self.yc_scale = config.run.yc_scale
         self.timing = timing
@@ -96,12 +98,20 @@ class Estimator:
         self.truth = invert(self._start) @ tick.sensor
         pose = self.odometry.register(scan.points, scan.time, scan.ring, found=found, imu=tick.imu)
         clock = lap(self.timing, "odometry", clock)
+        judge_poses = self._judge(scan, found, tick)
+        clock = lap(self.timing, "judges", clock)
         world_sensor = self._start @ pose
         ego = world_sensor @ invert(mount)
         box = (float(ego[0, 3]), float(ego[1, 3]), yaw_of(ego))
         y_c = self._centroid(transform_points(world_sensor, scan.points[found.less_sharp]), box, frame)
         lap(self.timing, "features", clock)
-        return Estimate(box, pose, self.truth, world_sensor, scan, y_c)
+        return Estimate(box, pose, self.truth, world_sensor, scan, y_c, judge_poses)
+
+    def _judge(self, scan: Scan, found, tick: Tick) -> tuple[tuple[str, np.ndarray], ...]:
+        """Each judge's pose after this sweep: the sweep the driving estimator got, as copies
+        (nothing a judge does reaches the drive)."""
+        return tuple((name, judge.register(scan.points.copy(), scan.time.copy(), scan.ring.copy(), found=found,
+                                           imu=tick.imu)) for name, judge in self.judges.items())
 
     def work(self) -> dict[str, int]:
         """The estimator's counted work so far (loam: deskew rounds, pairings, retries,

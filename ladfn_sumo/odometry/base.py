@@ -12,11 +12,11 @@ from __future__ import annotations
 from typing import Callable, Literal, Protocol
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ladfn_sumo.odometry.kiss import KissOdometry, KissSettings
 from ladfn_sumo.odometry.loam import LoamOdometry, LoamSettings
-from ladfn_sumo.odometry.names import ESTIMATORS, estimator_settings  # noqa: F401 - re-exported
+from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES, estimator_settings  # noqa: F401 - re-exported
 from ladfn_sumo.odometry.oracle import OracleOdometry
 from ladfn_sumo.sensor.lidar import LidarConfig
 
@@ -33,6 +33,30 @@ class OdometryConfig(BaseModel):
     threads: int = Field(0, ge=0)  # for the loam backend's pairing; 0: every core (the result is the same)
     kiss: KissSettings = KissSettings()
     loam: LoamSettings = LoamSettings()
+    # estimators (by name) that register exactly the sweeps the driving one gets (+F: the filtered ones), each
+    # into its own trajectory and drift metrics, and never steer: a drive judged by estimators in other regimes
+    judges: list[Literal[JUDGES]] = []  # type: ignore[valid-type]
+
+    @field_validator("judges")
+    @classmethod
+    def _once_each(cls, value: list[str]) -> list[str]:
+        if len(set(value)) != len(value):
+            raise ValueError("name each judge once")
+        return value
+
+
+def judge_config(config: OdometryConfig, name: str) -> OdometryConfig:
+    """The configuration of judge ``name``: the run's own estimator settings (its ``kiss`` and
+    ``loam`` sections) with the judge's overrides on top, and no judges of its own."""
+    own = estimator_settings(name, config.threads)
+    data = config.model_dump()
+    data.update(backend=own["backend"], loam={**data["loam"], **own.get("loam", {})}, judges=[])
+    return OdometryConfig(**data)
+
+
+def make_judges(config: OdometryConfig, lidar: LidarConfig) -> dict[str, Odometry]:
+    """One estimator a judge, each its own state: what it registers never reaches the drive."""
+    return {name: make_odometry(judge_config(config, name), lidar) for name in config.judges}
 
 
 def make_odometry(config: OdometryConfig, lidar: LidarConfig,

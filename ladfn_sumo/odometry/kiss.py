@@ -1,12 +1,19 @@
 """The ``kiss`` backend: the KISS-ICP library (Vizzo et al., RA-L 2023), point-to-point
 ICP against a voxel-hash local map with adaptive threshold and constant-velocity
-deskewing, configured for a sparse 16-beam sensor."""
+deskewing, configured for a sparse 16-beam sensor.
+
+KISS-ICP downsamples a sweep twice: once (half a voxel) for its map, and that again (one
+and a half voxels) for the points it registers — made for 64-beam sensors. For sparse ones
+(16 and 32 beams, Livox) its maintainers register the once-downsampled frame instead
+(kiss-icp issues #128, #239, #240: "remove the second downsample"); ``sparse`` does that, the
+library otherwise as it is."""
 
 from __future__ import annotations
 
 import numpy as np
 from kiss_icp.config import KISSConfig
 from kiss_icp.kiss_icp import KissICP
+from kiss_icp.voxelization import voxel_down_sample
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -21,6 +28,9 @@ class KissSettings(BaseModel):
     max_num_iterations: int = Field(500, ge=1)  # ICP iterations at most, a sweep
     convergence_criterion: float = Field(1e-4, gt=0.0)  # ICP stops when the correction is this small
     max_num_threads: int = Field(1, ge=0)  # 1: deterministic (a parallel sum's order varies); 0: all cores
+    # register the once-downsampled frame, as KISS-ICP's maintainers advise for 16/32-beam sensors (#128, #240);
+    # false: the library's double downsample, made for 64 beams
+    sparse: bool = False
 
 
 def kiss_config(settings: KissSettings, max_range: float, min_range: float) -> KISSConfig:
@@ -39,9 +49,17 @@ def kiss_config(settings: KissSettings, max_range: float, min_range: float) -> K
     return config
 
 
+class SparseKissICP(KissICP):
+    """KISS-ICP registering the frame it maps (one downsample), not a sparser copy of it."""
+
+    def voxelize(self, iframe):
+        frame_downsample = voxel_down_sample(iframe, self.config.mapping.voxel_size * 0.5)
+        return frame_downsample, frame_downsample
+
+
 class KissOdometry:
     def __init__(self, settings: KissSettings, max_range: float, min_range: float) -> None:
-        self._kiss = KissICP(kiss_config(settings, max_range, min_range))
+        self._kiss = (SparseKissICP if settings.sparse else KissICP)(kiss_config(settings, max_range, min_range))
 
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None, found=None,
                  imu=None) -> np.ndarray:

@@ -22,3 +22,7 @@ def estimator_settings(name: str, threads: int = 0, loam: dict | None = None) ->
     if loam:
         settings["loam"] = {**settings.get("loam", {}), **loam}
     return settings
+
+
+# estimators that may judge a drive (odometry.judges): every one but the truth
+JUDGES = tuple(name for name in ESTIMATORS if name != "oracle")
