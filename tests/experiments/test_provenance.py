@@ -84,3 +84,25 @@ def test_a_variant_takes_vanilla_stanleys_run_by_its_inputs_and_a_foreign_run_is
     (base / stanley0.folder / "inputs.json").write_text(json.dumps({"scene": "another", "config": "x", "commit": "c"}))
     with pytest.raises(LadfnError, match=r"tiny/loam/stanley/r45/s0 holds a run"):
         sweep.pending([stanley0], base)
+
+
+def test_the_commit_is_dirty_only_where_the_code_differs_from_it(tmp_path):
+    import subprocess
+
+    def git(*args):
+        subprocess.run(["git", "-C", str(tmp_path), *args], check=True, capture_output=True)
+
+    git("init", "-q")
+    (tmp_path / "code.py").write_text("x = 1\n")
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "docs" / "page.md").write_text("a page\n")
+    git("add", "-A")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "one")
+    clean = provenance.source_commit.__wrapped__(tmp_path)
+    assert len(clean) == 40 and not clean.endswith(provenance.DIRTY)
+    (tmp_path / "docs" / "page.md").write_text("another page\n")  # pages and published folders are not code
+    (tmp_path / "tools" / "reference").mkdir(parents=True)
+    (tmp_path / "tools" / "reference" / "new.csv").write_text("1\n")
+    assert provenance.source_commit.__wrapped__(tmp_path) == clean
+    (tmp_path / "more.py").write_text("y = 2\n")  # new code, not committed
+    assert provenance.source_commit.__wrapped__(tmp_path) == clean + provenance.DIRTY
