@@ -24,7 +24,7 @@ def main(argv=None) -> None:
     parser.add_argument("--check", action="store_true", help="change nothing; list what differs, exit 1 if anything")
     parser.add_argument("pages", nargs="*", type=Path, help="the pages (default: README.md and docs/*.md)")
     args = parser.parse_args(argv)
-    source, differing = rendering.Source(), 0
+    source, differing, errors = rendering.Source(), 0, []
     for page in args.pages or rendering.pages():
         if not page.is_file():
             fail(f"{page}: no such page")
@@ -33,12 +33,15 @@ def main(argv=None) -> None:
             found = rendering.stale(text, source, page.resolve())
             if found and not args.check:
                 page.write_text(rendering.render(text, source, page.resolve()))
-        except rendering.RenderError as err:
-            fail(f"{page}: {err}")
+        except rendering.RenderError as err:  # the other pages are still written
+            errors.append(f"{page}: {err}")
+            continue
         shown_page = page.resolve().relative_to(ROOT) if page.resolve().is_relative_to(ROOT) else page
         for key, shown, expected in found:
             print(f"{shown_page}: {key}: {shown.strip()[:60]!r} -> {expected.strip()[:60]!r}")
         differing += len(found)
+    if errors:
+        fail(errors[0] + (f" (and {len(errors) - 1} more pages)" if len(errors) > 1 else ""))
     if args.check and differing:
         raise SystemExit(1)
 
