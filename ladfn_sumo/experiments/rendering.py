@@ -16,7 +16,8 @@ A key is ``kind:arg:arg...``, optionally ``|spec`` (a format spec for its number
 
 - ``pair:TARGET:ESTIMATOR:PAIR[:METRIC[:SCENE]]`` the paired Stanley / LADFN ratio of a
   sweep (``sweep.bootstrap_ratio``: over scenes, or over pairs within ``SCENE``); PAIR
-  ``no filter`` or ``+F``; METRIC ``avg`` (default), ``final``, ``after`` (after the start).
+  ``no filter`` or ``+F``; METRIC ``avg`` (default), ``final``, ``after`` (after the start);
+  ESTIMATOR ``E/J``: estimator E's drives as judge J measured them.
 - ``cell:TARGET:BAND:TRAFFIC:ESTIMATOR:PAIR[:FIELD]`` a regime map's cell (cells.csv);
   FIELD ``avg`` (default) and ``final`` as ratios with intervals, or any column.
 - ``span:TARGET:FIELD:COL=VALUE,...`` the least and greatest FIELD over the cells matching.
@@ -111,7 +112,9 @@ def _estimator(rows, estimator: str) -> list[dict]:
 
 def pair(source: Source, spec: str, target: str, estimator: str, kind: str, metric: str = "avg",
          scene: str = "") -> str:
+    estimator, _, judge = estimator.partition("/")  # "E/J": E's drives as judge J measured them
     rows = _estimator(source.rows(target), estimator)
+    rows = sweep.judged_rows(rows, judge) if judge else rows
     logs = sweep.paired_log_ratios(rows, METRICS[metric])
     if scene:
         units = [[v] for v in logs.get((scene, kind), [])]
@@ -227,18 +230,31 @@ def value(source: Source, key: str) -> str:
         raise RenderError(f"{key}: wrong arguments ({err})") from None
 
 
+NAMES = {"loam": "loam, with the car's IMU (the default)", "loam-lidar": "loam-lidar, the paper's LIDAR-only",
+         "kiss": "KISS-ICP"}
+
+
 def headline(source: Source, page: Path) -> str:
-    lines = ["| scenes | estimator | Stanley / LADFN | Stanley + F / LADFN + F | LADFN's runs that failed |",
+    """The README's table: the paper's scenes and family0, each driving estimator's paired
+    ratios, then each judge's of the same drives."""
+    lines = ["| scenes | drift measured by | Stanley / LADFN | Stanley + F / LADFN + F | LADFN's runs that failed |",
              "|---|---|---|---|---|"]
     for target, scenes in (("paper", "scenes 1-5"), ("family0", "family0 (20)")):
-        for estimator, name in (("loam", "loam, with the car's IMU (the default)"),
-                                ("loam-lidar", "loam-lidar, the paper's LIDAR-only")):
-            rows = _estimator(source.rows(target), estimator)
+        for estimator, rows in sweep.by_estimator(list(source.rows(target))).items():
             ladfn = [r for r in rows if r["label"].startswith("LADFN")]
-            failed = [r for r in ladfn if r["end_reason"] != sweep.GOAL]
-            ratios = [pair(source, "", target, estimator, kind) for kind in PAIRS]
-            lines.append(f"| {scenes} | {name} | " + " | ".join(ratios) + f" | {len(failed)} of {len(ladfn)} |")
+            failed = f"{sum(r['end_reason'] != sweep.GOAL for r in ladfn)} of {len(ladfn)}"
+            for judge in ["", *sweep.judges(rows)]:
+                shown = sweep.judged_rows(rows, judge) if judge else rows
+                ratios = [_pair_of(shown, kind) for kind in PAIRS]
+                name = f"{NAMES.get(judge, judge)}, judging {estimator}'s drives" if judge else \
+                    NAMES.get(estimator, estimator)
+                lines.append(f"| {scenes} | {name} | " + " | ".join(ratios) + f" | {failed} |")
     return "\n".join(lines) + "\n"
+
+
+def _pair_of(rows: list[dict], kind: str, metric: str = "avg") -> str:
+    logs = sweep.paired_log_ratios(rows, METRICS[metric])
+    return _interval(*sweep.bootstrap_ratio([v for (_, p), v in sorted(logs.items()) if p == kind]), "")
 
 
 def table(source: Source, page: Path, relative: str, which: str = "1") -> str:
