@@ -194,10 +194,11 @@ def bench(source: Source, spec: str, estimator: str) -> str:
     return _number(found.group(1), spec) + "x"
 
 
-def row(source: Source, spec: str, relative: str, column: str, keys: str) -> str:
+def row(source: Source, spec: str, relative: str, column: str, *keys: str) -> str:
     """The cell under header ``column`` of the first table row of a published file whose
-    first cells are ``keys`` (separated by ``;``), as written there."""
-    wanted = [k.strip() for k in keys.split(";")]
+    first cells are ``keys`` (separated by ``;``; the rest of the key, colons and all), as
+    written there."""
+    wanted = [k.strip() for k in ":".join(keys).split(";")]
     header = None
     for line in source.text(relative).splitlines():
         if not line.startswith("|"):
