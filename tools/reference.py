@@ -106,6 +106,9 @@ def make(target: published.Target, work: Path, commit: str) -> float:
                 fail(f"{target.name}: `{command}` ended with status {status}; its output is in "
                      f"{work / f'{target.name}.log'} (run the same command again to resume)")
     wall = time.perf_counter() - start
+    if missing := [name for name in target.files if not (folder / name).is_file()]:
+        fail(f"{target.name}: its commands wrote no {', '.join(missing)} into {folder}; the target's files are wrong "
+             "(ladfn_sumo/experiments/published.py)")
     published.publish(target, folder, published.REFERENCE / target.name, {
         "commands": target.commands(work), "commit": commit, "dirty": False, "started": started.isoformat(),
         "finished": datetime.now(timezone.utc).isoformat(), "wall_s": round(wall, 1)})

@@ -127,7 +127,7 @@ TARGETS: tuple[Target, ...] = (
            (Step("python tools/eval_planner.py", "summary.md"),), ("summary.md",), 6.0),
     Target("planner_loop", "the planners in the closed loop: 100 seeded traffic situations, oracle odometry",
            (Step("python tools/eval_planner.py --closed-loop --count 100 --seed 0 --jobs 2 --out {work}"),),
-           ("results.csv", "summary.md"), 23.0),
+           ("summary.md", "rows.json"), 30.0),
     Target("bench_lidar", "what a sweep costs per casting engine, scene 3 with its traffic (a machine's speed)",
            (Step("python tools/bench_lidar.py", "bench_lidar.txt"),), ("bench_lidar.txt",), 2.0),
     Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam and loam-lidar (a machine's speed)",
