@@ -20,6 +20,7 @@ that made it. Each command's output goes to results/reference/<folder>.log.
 from __future__ import annotations
 
 import argparse
+import json
 import shlex
 import signal
 import subprocess
@@ -31,6 +32,8 @@ from pathlib import Path
 from ladfn_sumo.errors import fail, interrupted, interruptible
 from ladfn_sumo.experiments import published
 from ladfn_sumo.experiments.provenance import DIRTY, source_commit
+
+CLOCK = ".clock.json"
 
 
 def parse(argv=None) -> argparse.Namespace:
@@ -84,10 +87,31 @@ def run(argv: list[str], stdout, stderr) -> int:
 
 
 def make(target: published.Target, work: Path, commit: str) -> float:
-    """Run the target's commands into its work folder and publish it; returns the wall time."""
+    """Run the target's commands into its work folder and publish it; returns the wall time
+    spent making it, interrupted invocations included."""
     folder = work / target.name
     folder.mkdir(parents=True, exist_ok=True)
-    started, start = datetime.now(timezone.utc), time.perf_counter()
+    clock = folder / CLOCK  # the making's start and wall time so far, across interrupted invocations
+    held = json.loads(clock.read_text()) if clock.is_file() else {"started": datetime.now(timezone.utc).isoformat(),
+                                                                   "wall_s": 0.0}
+    start = time.perf_counter()
+    try:
+        run_steps(target, work, folder)
+    finally:
+        held["wall_s"] += time.perf_counter() - start
+        clock.write_text(json.dumps(held) + "\n")
+    if missing := [name for name in target.files if not (folder / name).is_file()]:
+        fail(f"{target.name}: its commands wrote no {', '.join(missing)} into {folder}; the target's files are wrong "
+             "(ladfn_sumo/experiments/published.py)")
+    published.publish(target, folder, published.REFERENCE / target.name, {
+        "commands": target.commands(work), "commit": commit, "dirty": False, "started": held["started"],
+        "finished": datetime.now(timezone.utc).isoformat(), "wall_s": round(held["wall_s"], 1)})
+    clock.unlink()  # published: the next making starts its own clock
+    return held["wall_s"]
+
+
+def run_steps(target: published.Target, work: Path, folder: Path) -> None:
+    """The target's commands, in order, into ``folder`` (a failed one: one line, exit 2)."""
     with open(work / f"{target.name}.log", "a") as log:
         for step, command in zip(target.steps, target.commands(work)):
             argv = shlex.split(command.split(" > ")[0])
@@ -105,14 +129,6 @@ def make(target: published.Target, work: Path, commit: str) -> float:
             if status != 0:
                 fail(f"{target.name}: `{command}` ended with status {status}; its output is in "
                      f"{work / f'{target.name}.log'} (run the same command again to resume)")
-    wall = time.perf_counter() - start
-    if missing := [name for name in target.files if not (folder / name).is_file()]:
-        fail(f"{target.name}: its commands wrote no {', '.join(missing)} into {folder}; the target's files are wrong "
-             "(ladfn_sumo/experiments/published.py)")
-    published.publish(target, folder, published.REFERENCE / target.name, {
-        "commands": target.commands(work), "commit": commit, "dirty": False, "started": started.isoformat(),
-        "finished": datetime.now(timezone.utc).isoformat(), "wall_s": round(wall, 1)})
-    return wall
 
 
 def main(argv=None) -> None:
