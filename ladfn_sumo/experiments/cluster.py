@@ -4,7 +4,10 @@ A worker node shares nothing with the driver but the Ray cluster: not its disk, 
 paths. So the driver ships
 
 * the code and the shipped planner model once, as the ``runtime_env``'s working
-  directory (the project's root, without ``.git``, ``.venv``, results and caches);
+  directory (the project's root, without ``.git``, ``.venv``, results and bytecode),
+  with numba's compiled kernels (``__pycache__/*.nbi``, ``*.nbc``: numba keys them by
+  the source's content and the CPU, so a node like the driver's loads them instead of
+  compiling for a minute; any other node compiles once, as ``make setup`` does);
 * each run's scenario with its task, as the bytes of the ``.sumocfg`` and the files it
   names, laid out below their common folder (a user's road outside the project works);
 
@@ -30,7 +33,7 @@ from pathlib import Path
 from ladfn_sumo.experiments import sweep
 
 ROOT = Path(__file__).resolve().parents[2]  # the project: ladfn_sumo/ and what it loads at run time
-EXCLUDES = [".git", ".venv", "results", "runs", "**/__pycache__", "*.egg-info", ".pytest_cache", "build"]
+EXCLUDES = [".git", ".venv", "results", "runs", "*.pyc", "*.egg-info", ".pytest_cache", "build"]
 
 
 @dataclass(frozen=True)
@@ -108,6 +111,9 @@ def execute(todo: list[sweep.Job], out: Path, jobs: int, address: str | None, re
 
     from ladfn_sumo.experiments.report import write_files
 
+    # Ray leaves out __pycache__ (its default excludes, and .gitignore's): EXCLUDES alone says what stays behind
+    os.environ["RAY_RUNTIME_ENV_IGNORE_GITIGNORE"] = "1"
+    os.environ["RAY_OVERRIDE_RUNTIME_ENV_DEFAULT_EXCLUDES"] = ""
     ray.init(address=address, runtime_env=runtime_env(out), logging_level="ERROR", log_to_driver=False)
     task = ray.remote(num_cpus=1, max_calls=1)(run_remote)  # a fresh worker process a run: libsumo holds one simulation
     scenes: dict[str, ray.ObjectRef] = {}

@@ -71,17 +71,29 @@ def test_figure_writer_makes_png_and_pdf(tmp_path):
     assert (tmp_path / "fig.png").stat().st_size > 10_000 and (tmp_path / "fig.pdf").is_file()
 
 
-def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
-    straight_network(tmp_path, length=120.0)
-    routes(tmp_path, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" '
+@pytest.fixture(scope="module")
+def quick_sweep(tmp_path_factory):
+    """``--quick`` on a tiny straight road outside the project: four runs (two methods x the
+    two default estimators), made once for the tests that read them."""
+    folder = tmp_path_factory.mktemp("quick")
+    scenes = folder / "scene"
+    scenes.mkdir()
+    straight_network(scenes, length=120.0)
+    routes(scenes, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" '
            'departSpeed="0"/>', run_length=30.0)
-    scene = write_sumocfg(tmp_path, "n.net.xml", "r.rou.xml", name="tiny")
-    out = tmp_path / "sweep"
+    scene = write_sumocfg(scenes, "n.net.xml", "r.rou.xml", name="tiny")
+    out = folder / "sweep"
     command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--quick", "--scenes", str(scene),
                "--out", str(out), "--jobs", "2"]
     first = subprocess.run(command, capture_output=True, text=True)
     assert first.returncode == 0, first.stderr[-2000:]
-    assert "4 runs, 0 already done, 4 to run" in first.stdout  # two methods x the two default estimators
+    return scene, out, command, first.stdout
+
+
+@pytest.mark.xdist_group("quick_sweep")
+def test_quick_sweep_end_to_end_then_resume_does_nothing(quick_sweep):
+    scene, out, command, stdout = quick_sweep
+    assert "4 runs, 0 already done, 4 to run" in stdout  # two methods x the two default estimators
     with open(out / "results.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert {r["label"] for r in rows} == {"Vanilla Stanley + F", "LADFN + F"}
@@ -97,46 +109,37 @@ def test_quick_sweep_end_to_end_then_resume_does_nothing(tmp_path):
     assert stamps == {p: p.stat().st_mtime_ns for p in out.rglob("metrics.json")}
 
 
-def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(tmp_path):
+@pytest.mark.xdist_group("quick_sweep")
+def test_ray_sweep_on_a_two_node_cluster_writes_on_the_driver_like_local(quick_sweep, tmp_path):
     """Two Ray nodes on this machine; the driver runs in a folder of its own and the scene
-    lives outside the project, so nothing but the task's return can bring a run back."""
+    lives outside the project, so nothing but the task's return can bring a run back. The
+    local backend's runs of the same jobs are the quick sweep's."""
     ray = pytest.importorskip("ray")
     from ray.cluster_utils import Cluster
 
-    scenes = tmp_path / "scene"
-    scenes.mkdir()
-    straight_network(scenes, length=120.0)
-    routes(scenes, '<vehicle id="car" type="car" route="r" depart="0" departPos="28" departLane="2" departSpeed="0"/>',
-           run_length=30.0)
-    scene = write_sumocfg(scenes, "n.net.xml", "r.rou.xml", name="tiny")
+    scene, local, _, _ = quick_sweep
     driver = tmp_path / "driver"
     driver.mkdir()
-    tool = str(ROOT / "tools" / "reproduce_paper.py")
-
-    def sweep_into(out, *extra):
-        command = [sys.executable, tool, "--quick", "--scenes", str(scene), "--odometry", "loam", "--out", str(out),
-                   *extra]  # two runs: one a node
-        return subprocess.run(command, capture_output=True, text=True, cwd=driver)
-
-    local = sweep_into(tmp_path / "local", "--jobs", "2")
-    assert local.returncode == 0, local.stderr[-2000:]
     cluster = Cluster(initialize_head=True, connect=False,
                       head_node_args={"num_cpus": 1, "object_store_memory": 100 * 2**20})
     cluster.add_node(num_cpus=1, object_store_memory=100 * 2**20)
     try:
         cluster.wait_for_nodes()
         out = tmp_path / "ray"
-        first = sweep_into(out, "--backend", "ray", "--address", cluster.address)
+        command = [sys.executable, str(ROOT / "tools" / "reproduce_paper.py"), "--quick", "--scenes", str(scene),
+                   "--odometry", "loam", "--out", str(out), "--backend", "ray", "--address", cluster.address]
+        first = subprocess.run(command, capture_output=True, text=True, cwd=driver)  # two runs: one a node
         assert first.returncode == 0, first.stderr[-3000:]
         assert "2 runs, 0 already done, 2 to run on Ray" in first.stdout
         assert "2 runs on 2 Ray nodes" in first.stdout, first.stdout
         assert not list(driver.iterdir()), "the driver's working folder stays untouched"
-        files = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
-        local = tmp_path / "local"
-        assert files == sorted(p.relative_to(local) for p in local.rglob("*") if p.is_file())
-        for name in files:  # the same bytes as the local backend's, wall times aside
+        runs = sorted(p.relative_to(out) for p in (out / "tiny").rglob("*") if p.is_file())
+        assert runs == sorted(p.relative_to(local) for p in (local / "tiny" / "loam").rglob("*") if p.is_file())
+        for name in runs:  # the same bytes as the local backend's, wall times aside
             if name.name != "timing.json":
-                assert (out / name).read_bytes() == (tmp_path / "local" / name).read_bytes(), name
+                assert (out / name).read_bytes() == (local / name).read_bytes(), name
+        with open(out / "results.csv") as ray_rows, open(local / "results.csv") as local_rows:
+            assert list(csv.DictReader(ray_rows)) == [r for r in csv.DictReader(local_rows) if r["odometry"] == "loam"]
         # resuming is the driver's, before any backend (test_quick_sweep_end_to_end_then_resume_does_nothing)
     finally:
         cluster.shutdown()
