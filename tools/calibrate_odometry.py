@@ -31,6 +31,11 @@ registration time per sweep (median and p90 over all sweeps) [ms].
     python tools/calibrate_odometry.py --backends loam-lidar --variant last-sweep:motion_window=1 --seeds 1
     python tools/calibrate_odometry.py --backends loam-lidar --ramp 0 --seeds 1          # start at speed
     python tools/calibrate_odometry.py --backends kiss --variant kiss-double:kiss.sparse=false   # KISS-ICP two ways
+
+Probes of what an estimator's drift comes from, on the same stretches: ``--drop LABEL...``
+takes those returns out of every sweep before any estimator sees it (``--drop ground road
+sidewalk``: no ground rings), ``--lidar KEY=VALUE,...`` drives another sensor
+(``--lidar channels=64,points_per_second=1200000``: a 64-beam one; ``noise_std=0``).
 """
 
 from __future__ import annotations
@@ -41,6 +46,7 @@ import io
 import os
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -50,6 +56,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 from ladfn_sumo.errors import check_numbers, fail
 from ladfn_sumo.odometry.names import ESTIMATORS
+from ladfn_sumo.world.labels import Label
 
 STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts))
     "(a) rich, lane centre": ("rich", 0.0, False, ()),
@@ -69,7 +76,7 @@ STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (Scripte
 COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
 
 
-def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: list[str]) -> dict[str, dict]:
+def estimators(backends: list[str], variants: list[str]) -> dict[str, dict]:
     """Name -> OdometryConfig fields: the estimators named (``odometry.base.ESTIMATORS``),
     then each variant ``name:key=value,key=value`` of the paper's LIDAR-only loam, or of
     KISS-ICP where its keys are ``kiss.KEY`` (checked here, before any drive)."""
@@ -82,7 +89,7 @@ def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: l
         name, _, pairs = spec.partition(":")
         items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
         if not name or not items or any(len(item) != 2 for item in items):
-            parser.error(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
+            fail(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
         values = {key: yaml.safe_load(value) for key, value in items}
         if all(key.startswith("kiss.") for key in values):
             settings = {**estimator_settings("kiss"), "kiss": {key[5:]: value for key, value in values.items()}}
@@ -92,25 +99,48 @@ def estimators(parser: argparse.ArgumentParser, backends: list[str], variants: l
             OdometryConfig(**settings)
         except ValidationError as err:
             first = err.errors()[0]
-            parser.error(f"--variant {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
+            fail(f"--variant {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
         out[name] = settings
     return out
 
 
-def one_drive(job: tuple[str, int, dict, float, int, bool]) -> list[tuple[str, str, int, dict, np.ndarray]]:
+def lidar_settings(spec: str) -> dict:
+    """``--lidar key=value,...`` as the lidar section's fields, checked before any drive."""
+    from pydantic import ValidationError
+
+    from ladfn_sumo.sensor.lidar import LidarConfig
+
+    items = [item.split("=", 1) for item in spec.split(",")] if spec else []
+    if any(len(item) != 2 for item in items):
+        fail(f"--lidar {spec!r}: expected KEY=VALUE[,KEY=VALUE], e.g. channels=64")
+    values = {key: yaml.safe_load(value) for key, value in items}
+    try:
+        LidarConfig(**values)
+    except ValidationError as err:
+        first = err.errors()[0]
+        fail(f"--lidar {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
+    return values
+
+
+def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     """Record one stretch and seed, register it with every estimator (``threads``: this
-    worker's share of the cores; ``ride``: the sprung body and the IMU, or the flat car)."""
+    worker's share of the cores; ``ride``: the sprung body and the IMU, or the flat car;
+    ``lidar``: the sensor's settings; ``drop``: labels whose returns no estimator gets)."""
     from ladfn_sumo.experiments.calibration import record_open_loop, replay
     from ladfn_sumo.odometry.base import OdometryConfig
     from ladfn_sumo.sensor.body import BodyConfig
     from ladfn_sumo.sensor.imu import ImuConfig
+    from ladfn_sumo.sensor.lidar import LidarConfig
     from ladfn_sumo.world.world import CastingConfig
 
-    stretch, seed, named, ramp, threads, ride = job
+    stretch, seed, named, ramp, threads, ride, lidar, drop = job
     scene, lateral, filtered, shifts = STRETCHES[stretch]
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
                                  filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
-                                 shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride))
+                                 shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride),
+                                 lidar=LidarConfig(**lidar))
+    if drop:
+        recording = replace(recording, scans=tuple(scan.select(~np.isin(scan.label, drop)) for scan in recording.scans))
     rows = []
     for name, settings in named.items():
         run = replay(recording, OdometryConfig(**{**settings, "threads": threads}))
@@ -133,15 +163,22 @@ def main() -> None:
                         "flat: the car on a perfect plane, no IMU (the calibration before the body)")
     parser.add_argument("--ramp", type=float, default=2.0, help="[s] from rest to speed; 0: at speed from the start")
     parser.add_argument("--stretches", nargs="+", default=list(STRETCHES), choices=list(STRETCHES), metavar="NAME")
+    parser.add_argument("--drop", nargs="+", default=[], choices=[label.name.lower() for label in Label][1:],
+                        metavar="LABEL", help="take these returns out of every sweep before any estimator sees it "
+                        "(a probe: e.g. ground road sidewalk)")
+    parser.add_argument("--lidar", default="", metavar="KEY=VALUE,...",
+                        help="the sensor's settings (lidar section), e.g. channels=64,points_per_second=1200000")
     parser.add_argument("--out", type=Path, default=None, metavar="DIR",
                         help="also write DIR/drives.csv (a row a drive and estimator) and DIR/summary.md (the table)")
     args = parser.parse_args()
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out}: is a file; give a folder")
     check_numbers(args, seeds=(">=", 1), jobs=(">=", 1), ramp=(">=", 0))
-    named = estimators(parser, args.backends, args.variant)
+    named = estimators(args.backends, args.variant)
+    lidar = lidar_settings(args.lidar)
+    drop = [int(Label[name.upper()]) for name in args.drop]
     share = max(1, (os.cpu_count() or 1) // args.jobs)
-    jobs = [(stretch, seed, named, args.ramp, share, args.ride == "body") for stretch in args.stretches
+    jobs = [(stretch, seed, named, args.ramp, share, args.ride == "body", lidar, drop) for stretch in args.stretches
             for seed in range(args.seeds)]
     start = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:
@@ -157,6 +194,10 @@ def summary(results: list, named: dict, args) -> str:
     seeds), the ramp's error and the registration's median / p90 ms; then the time a sweep."""
     lines = [f"drift and z [% of distance], mean +- std over {args.seeds} seeds; ramp: xy error [m] at the end of the "
              f"{args.ramp:g} s start; registration ms a sweep, median / p90", ""]
+    probes = ([f"without the returns of {', '.join(args.drop)}"] if args.drop else []) + \
+        ([f"the sensor with {args.lidar}"] if args.lidar else [])
+    if probes:
+        lines[0] += f" ({'; '.join(probes)})"
     header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" for n in named)
     lines.append(f"| stretch | {header} |\n|---|" + "---|---|---|---|" * len(named))
     for stretch in args.stretches:

@@ -77,15 +77,17 @@ def _map(name: str, what: str, flags: str, minutes: float, base: str = "", setti
 
 LONE = " --worlds lone --traffic none"
 TARGETS: tuple[Target, ...] = (
-    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar",
-           (Step("python tools/reproduce_paper.py --jobs 2 --out {work}"),
+    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar, "
+           "each drive judged by kiss and loam-lidar",
+           (Step("python tools/reproduce_paper.py --judges kiss loam-lidar --jobs 2 --out {work}"),
             Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 75.0),
     Target("paper_lc3", "the same, loam, with SUMO's 3-s continuous lane changes",
            (Step("python tools/reproduce_paper.py --odometry loam --config {configs}/lc3.yaml --jobs 2 --out {work}"),),
            SWEEP[:4] + ("settings.yaml",), 27.0, settings="lc3.yaml"),
-    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar",
-           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 --jobs 2 "
-                 "--out {work}"),
+    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar, "
+           "each drive judged by kiss and loam-lidar",
+           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 "
+                 "--judges kiss loam-lidar --jobs 2 --out {work}"),
             Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 40.0),
     Target("regime", "the regime map: facade band x traffic x estimator, 8 generated scenes a cell",
            (Step("python tools/regime_map.py --jobs 2 --out {work}"),

@@ -98,7 +98,7 @@ class Estimator:
         self.truth = invert(self._start) @ tick.sensor
         pose = self.odometry.register(scan.points, scan.time, scan.ring, found=found, imu=tick.imu)
         clock = lap(self.timing, "odometry", clock)
-        judge_poses = self._judge(scan, found, tick)
+        judge_poses = self._judge(scan, found, tick, pose)
         clock = lap(self.timing, "judges", clock)
         world_sensor = self._start @ pose
         ego = world_sensor @ invert(mount)
@@ -107,11 +107,13 @@ class Estimator:
         lap(self.timing, "features", clock)
         return Estimate(box, pose, self.truth, world_sensor, scan, y_c, judge_poses)
 
-    def _judge(self, scan: Scan, found, tick: Tick) -> tuple[tuple[str, np.ndarray], ...]:
+    def _judge(self, scan: Scan, found, tick: Tick, pose: np.ndarray) -> tuple[tuple[str, np.ndarray], ...]:
         """Each judge's pose after this sweep: the sweep the driving estimator got, as copies
-        (nothing a judge does reaches the drive)."""
-        return tuple((name, judge.register(scan.points.copy(), scan.time.copy(), scan.ring.copy(), found=found,
-                                           imu=tick.imu)) for name, judge in self.judges.items())
+        (nothing a judge does reaches the drive); a judge that is the driving estimator's
+        configuration has its ``pose``."""
+        return tuple((name, pose.copy() if judge is None else
+                      judge.register(scan.points.copy(), scan.time.copy(), scan.ring.copy(), found=found, imu=tick.imu))
+                     for name, judge in self.judges.items())
 
     def work(self) -> dict[str, int]:
         """The estimator's counted work so far (loam: deskew rounds, pairings, retries,

@@ -54,9 +54,13 @@ def judge_config(config: OdometryConfig, name: str) -> OdometryConfig:
     return OdometryConfig(**data)
 
 
-def make_judges(config: OdometryConfig, lidar: LidarConfig) -> dict[str, Odometry]:
-    """One estimator a judge, each its own state: what it registers never reaches the drive."""
-    return {name: make_odometry(judge_config(config, name), lidar) for name in config.judges}
+def make_judges(config: OdometryConfig, lidar: LidarConfig) -> dict[str, Odometry | None]:
+    """One estimator a judge, each its own state: what it registers never reaches the drive.
+    None for a judge configured as the driving estimator is (a sweep judged by every estimator
+    has one drive by each): its trajectory is the drive's own, registered once."""
+    driver = config.model_copy(update={"judges": []})
+    return {name: None if judge_config(config, name) == driver else make_odometry(judge_config(config, name), lidar)
+            for name in config.judges}
 
 
 def make_odometry(config: OdometryConfig, lidar: LidarConfig,

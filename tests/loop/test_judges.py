@@ -8,11 +8,14 @@ from __future__ import annotations
 import csv
 import json
 
+import numpy as np
 import pytest
 from conftest import routes, straight_network, write_sumocfg
 
 from ladfn_sumo.errors import ConfigError
 from ladfn_sumo.experiments import sweep
+from ladfn_sumo.experiments.outputs import read_tum
+from ladfn_sumo.recording.replay import replay
 from ladfn_sumo.run import main as run_main
 
 
@@ -33,10 +36,16 @@ def scene(tmp_path):
 def test_judges_leave_the_drive_as_it_is_and_the_drivers_own_estimator_as_judge_is_the_estimate(scene, tmp_path):
     plain, judged = tmp_path / "plain", tmp_path / "judged"
     run_main([str(scene), "--out", str(plain), "--quiet", "--filter"])
-    run_main([str(scene), "--out", str(judged), "--quiet", "--filter", "--judge", "loam-lidar", "loam"])
+    run_main([str(scene), "--out", str(judged), "--quiet", "--filter", "--judge", "loam-lidar", "loam", "kiss",
+              "--record", str(tmp_path / "rec")])
     for name in ("gt.tum", "est.tum", "map.ply"):
         assert (plain / name).read_bytes() == (judged / name).read_bytes(), name
-    assert (judged / "est_loam.tum").read_bytes() == (judged / "est.tum").read_bytes()  # it saw what the driver saw
+    assert (judged / "est_loam.tum").read_bytes() == (judged / "est.tum").read_bytes()  # the driver's, once
+    # KISS-ICP registered exactly the sweeps the driver got (+F: filtered), as replaying the recording shows
+    times, poses, _ = replay(tmp_path / "rec", "kiss", drop_vehicles=True)
+    judged_times, judged_poses = read_tum(judged / "est_kiss.tum")
+    np.testing.assert_allclose(judged_times, times, atol=1e-9)
+    np.testing.assert_allclose(judged_poses, poses, atol=1e-6)
     with open(plain / "trace.csv") as a, open(judged / "trace.csv") as b:
         before, after = list(csv.DictReader(a)), list(csv.DictReader(b))
     assert [{k: row[k] for k in before[0]} for row in after] == before  # the drive's columns unchanged
