@@ -73,6 +73,7 @@ STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (Scripte
     "(f) rich, a lane change over 30 m": ("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
     "(g) rich, a lane change over 15 m": ("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
 }
+CODES = {name[1:name.index(")")]: name for name in STRETCHES}  # "a" -> "(a) rich, lane centre"
 COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
 
 
@@ -162,7 +163,8 @@ def main() -> None:
                         help="body: the sensors on the sprung body (ISO 8608 class A road) with the IMU (default); "
                         "flat: the car on a perfect plane, no IMU (the calibration before the body)")
     parser.add_argument("--ramp", type=float, default=2.0, help="[s] from rest to speed; 0: at speed from the start")
-    parser.add_argument("--stretches", nargs="+", default=list(STRETCHES), choices=list(STRETCHES), metavar="NAME")
+    parser.add_argument("--stretches", nargs="+", default=list(STRETCHES), choices=[*STRETCHES, *CODES],
+                        metavar="NAME", help="stretches by name or by their letter: a c h (default: all)")
     parser.add_argument("--drop", nargs="+", default=[], choices=[label.name.lower() for label in Label][1:],
                         metavar="LABEL", help="take these returns out of every sweep before any estimator sees it "
                         "(a probe: e.g. ground road sidewalk)")
@@ -171,6 +173,7 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=None, metavar="DIR",
                         help="also write DIR/drives.csv (a row a drive and estimator) and DIR/summary.md (the table)")
     args = parser.parse_args()
+    args.stretches = [CODES.get(name, name) for name in args.stretches]
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         fail(f"--out {args.out}: is a file; give a folder")
     check_numbers(args, seeds=(">=", 1), jobs=(">=", 1), ramp=(">=", 0))

@@ -76,18 +76,18 @@ def _map(name: str, what: str, flags: str, minutes: float, base: str = "", setti
 
 
 LONE = " --worlds lone --traffic none"
+KISS_PROBES = (("no_ground", "--drop ground road sidewalk"), ("no_noise", "--lidar noise_std=0"),
+               ("at_speed", "--ramp 0"), ("beams64", "--lidar channels=64,points_per_second=1200000"))
 TARGETS: tuple[Target, ...] = (
-    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar, "
-           "each drive judged by kiss and loam-lidar",
-           (Step("python tools/reproduce_paper.py --judges kiss loam-lidar --jobs 2 --out {work}"),
+    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar",
+           (Step("python tools/reproduce_paper.py --jobs 2 --out {work}"),
             Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 75.0),
     Target("paper_lc3", "the same, loam, with SUMO's 3-s continuous lane changes",
            (Step("python tools/reproduce_paper.py --odometry loam --config {configs}/lc3.yaml --jobs 2 --out {work}"),),
            SWEEP[:4] + ("settings.yaml",), 27.0, settings="lc3.yaml"),
-    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar, "
-           "each drive judged by kiss and loam-lidar",
-           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 "
-                 "--judges kiss loam-lidar --jobs 2 --out {work}"),
+    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar",
+           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 --jobs 2 "
+                 "--out {work}"),
             Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 40.0),
     Target("regime", "the regime map: facade band x traffic x estimator, 8 generated scenes a cell",
            (Step("python tools/regime_map.py --jobs 2 --out {work}"),
@@ -123,6 +123,15 @@ TARGETS: tuple[Target, ...] = (
            15.0),
     Target("calibration", "the estimators open loop on the purpose-built stretches (a)-(i), 3 seeds",
            (Step("python tools/calibrate_odometry.py --jobs 2 --out {work}"),), ("drives.csv", "summary.md"), 15.0),
+    Target("calibration_kiss", "KISS-ICP open loop on the stretches (a)-(i), 3 seeds: the library's double downsample "
+           "and the sparse-sensor single one", (Step("python tools/calibrate_odometry.py --backends kiss --variant "
+                                                      "kiss-sparse:kiss.sparse=true --jobs 2 --out {work}"),),
+           ("drives.csv", "summary.md"), 24.0),
+    Target("kiss_probes", "what KISS-ICP's drift comes from: stretches (a), (c), (h) without the ground's returns, "
+           "without range noise, at speed from the start, with a 64-beam sensor",
+           tuple(Step(f"python tools/calibrate_odometry.py --backends kiss --stretches a c h {flags} "
+                      f"--jobs 2 --out {{work}}/{folder}") for folder, flags in KISS_PROBES),
+           tuple(f"{folder}/summary.md" for folder, _ in KISS_PROBES), 15.0),
     Target("junctions", "30 seeded routes through signalled junctions, 4 methods, oracle and loam",
            (Step("python tools/junction_benchmark.py --jobs 2 --out {work}"),), ("results.csv", "summary.md"), 28.0),
     Target("planner_mdp", "the planners in their MDP: 1000 seeded states a variant",
@@ -132,9 +141,11 @@ TARGETS: tuple[Target, ...] = (
            ("summary.md", "rows.json"), 30.0),
     Target("bench_lidar", "what a sweep costs per casting engine, scene 3 with its traffic (a machine's speed)",
            (Step("python tools/bench_lidar.py", "bench_lidar.txt"),), ("bench_lidar.txt",), 2.0),
-    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam and loam-lidar (a machine's speed)",
-           (Step("python tools/bench_loop.py --estimators loam loam-lidar", "bench_loop.txt"),), ("bench_loop.txt",),
-           1.0),
+    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam and loam-lidar, each also judged by kiss "
+           "and loam-lidar (a machine's speed)",
+           (Step("python tools/bench_loop.py --estimators loam loam-lidar --judges kiss loam-lidar",
+                 "bench_loop.txt"),),
+           ("bench_loop.txt",), 3.0),
 )
 BY_NAME = {t.name: t for t in TARGETS}
 
@@ -183,7 +194,8 @@ def publish(target: Target, work: Path, dest: Path, record: dict) -> Path:
     staging = dest.parent / f".{dest.name}.partial"
     shutil.rmtree(staging, ignore_errors=True)
     staging.mkdir(parents=True)
-    for name in target.files:
+    for name in target.files:  # a name may be in a step's own folder ("no_ground/summary.md")
+        (staging / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(work / name, staging / name)
     text, digest = configuration(target)
     (staging / "config.yaml").write_text(text)

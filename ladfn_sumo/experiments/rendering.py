@@ -51,6 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from ladfn_sumo.experiments import published, sweep
+from ladfn_sumo.odometry.names import ESTIMATORS
 
 INLINE = re.compile(r"<!--v:(?P<key>[^>]*?)-->(?P<text>.*?)<!--/v-->", re.S)
 BLOCK = re.compile(r"<!--block:(?P<key>[^>]*?)-->\n(?P<text>.*?)<!--/block-->", re.S)
@@ -241,7 +242,8 @@ def headline(source: Source, page: Path) -> str:
     lines = ["| scenes | drift measured by | Stanley / LADFN | Stanley + F / LADFN + F | LADFN's runs that failed |",
              "|---|---|---|---|---|"]
     for target, scenes in (("paper", "scenes 1-5"), ("family0", "family0 (20)")):
-        for estimator, rows in sweep.by_estimator(list(source.rows(target))).items():
+        driven = sweep.by_estimator(list(source.rows(target)))
+        for estimator, rows in sorted(driven.items(), key=lambda item: list(ESTIMATORS).index(item[0])):
             ladfn = [r for r in rows if r["label"].startswith("LADFN")]
             failed = f"{sum(r['end_reason'] != sweep.GOAL for r in ladfn)} of {len(ladfn)}"
             for judge in ["", *sweep.judges(rows)]:
