@@ -83,6 +83,7 @@ odometry:
     max_num_iterations: 500
     convergence_criterion: 0.0001
     max_num_threads: 1
+    sparse: false
   loam:
     edge_voxel: 0.3
     plane_voxel: 0.5
@@ -111,6 +112,7 @@ odometry:
     bias_gain: 0.02
     tilt_window: 2.0
     degenerate_floor: 0.0
+  judges: []
 planner:
   model: null
   variant: vehicle
