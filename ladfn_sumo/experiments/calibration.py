@@ -53,7 +53,7 @@ class OpenLoopRun:
         """Drift and height error as % of distance, the xy error at the end of the start
         ramp [m], and registration time per sweep [ms]: median, p90, mean."""
         metrics = drift_metrics(self.gt, self.est)
-        ramp = min(self.ramp_sweeps, len(self.gt)) - 1
+        ramp = min(max(self.ramp_sweeps, 1), len(self.gt)) - 1  # no ramp (at speed from the start): the first pose
         ms = 1000.0 * self.seconds
         return {
             "drift_pct": min(100.0 * metrics.final_drift_m / metrics.distance_m, 999.0),

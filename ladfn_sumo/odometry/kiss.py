@@ -5,8 +5,8 @@ deskewing, configured for a sparse 16-beam sensor.
 KISS-ICP downsamples a sweep twice: once (half a voxel) for its map, and that again (one
 and a half voxels) for the points it registers — made for 64-beam sensors. For sparse ones
 (16 and 32 beams, Livox) its maintainers register the once-downsampled frame instead
-(kiss-icp issues #128, #239, #240: "remove the second downsample"); ``sparse`` does that, the
-library otherwise as it is."""
+(kiss-icp issues #128, #239, #240: "remove the second downsample"); ``sparse`` does that (off by
+default: on these sweeps it drifts more, docs/odometry.md), the library otherwise as it is."""
 
 from __future__ import annotations
 
@@ -29,7 +29,8 @@ class KissSettings(BaseModel):
     convergence_criterion: float = Field(1e-4, gt=0.0)  # ICP stops when the correction is this small
     max_num_threads: int = Field(1, ge=0)  # 1: deterministic (a parallel sum's order varies); 0: all cores
     # register the once-downsampled frame, as KISS-ICP's maintainers advise for 16/32-beam sensors (#128, #240);
-    # false: the library's double downsample, made for 64 beams
+    # false: the library's double downsample, made for 64 beams — and here the better (less xy drift on every
+    # calibration stretch, a quarter of the time: docs/odometry.md, tools/reference/calibration_kiss)
     sparse: bool = False
 
 

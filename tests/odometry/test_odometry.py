@@ -7,7 +7,7 @@ import pytest
 from conftest import ROOT, routes, straight_network, write_sumocfg
 
 from ladfn_sumo.cosim import CoSimulation
-from ladfn_sumo.experiments.calibration import drive_open_loop
+from ladfn_sumo.experiments.calibration import OpenLoopRun, drive_open_loop
 from ladfn_sumo.geometry import transform_points
 from ladfn_sumo.metrics import drift_metrics
 from ladfn_sumo.odometry import features
@@ -147,3 +147,14 @@ def test_feature_centroid_is_clipped_and_scaled():
     assert features.feature_centroid(np.array([4.0, 6.0]), 10.0) == pytest.approx(0.5)
     assert features.feature_centroid(np.array([-40.0]), 10.0) == -1.0
     assert features.feature_centroid(np.array([]), 10.0) == 0.0
+
+
+def test_the_start_ramps_error_is_read_at_the_ramps_end_and_is_nothing_without_a_ramp():
+    n = 30
+    gt = np.repeat(np.eye(4)[None], n, axis=0)
+    gt[:, 0, 3] = np.arange(n) * 0.8
+    est = gt.copy()
+    est[:, 1, 3] = np.arange(n) * 0.01  # a lateral error growing 1 cm a sweep
+    ramp = OpenLoopRun(gt, est, np.full(n, 0.01), ramp_sweeps=20).summary()["ramp_error_m"]
+    assert ramp == pytest.approx(0.19)  # the 20th sweep, the ramp's end
+    assert OpenLoopRun(gt, est, np.full(n, 0.01), ramp_sweeps=0).summary()["ramp_error_m"] == 0.0  # not the last
