@@ -24,6 +24,7 @@ from ladfn_sumo.planning.planner import PlannerConfig
 from ladfn_sumo.sensor.body import BodyConfig
 from ladfn_sumo.sensor.imu import ImuConfig
 from ladfn_sumo.sensor.lidar import LidarConfig
+from ladfn_sumo.sensor.wheels import WheelConfig
 from ladfn_sumo.simulation.bridge import SumoConfig
 from ladfn_sumo.world.static import WorldConfig
 from ladfn_sumo.world.world import CastingConfig
@@ -53,6 +54,7 @@ class RunConfig(BaseModel):
     lidar: LidarConfig = LidarConfig()
     body: BodyConfig = BodyConfig()
     imu: ImuConfig = ImuConfig()
+    wheels: WheelConfig = WheelConfig()
     odometry: OdometryConfig = OdometryConfig()
     planner: PlannerConfig = PlannerConfig()
     stanley: StanleyConfig = StanleyConfig()

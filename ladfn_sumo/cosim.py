@@ -4,7 +4,7 @@ at a time.
 One tick is one SUMO step (0.1 s) and one LIDAR sweep. ``tick(next_pose, motion)`` places
 the ego where the controllers moved it, advances SUMO (traffic reacts), syncs the vehicle
 boxes into the world, moves the sprung body the sensors ride through the tick (``motion``:
-the car's path over it), samples the IMU along the way and fires the sweep while the
+the car's path over it), samples the IMU and the wheel speeds along the way and fires the sweep while the
 sensor moves from the previous pose to the new one (rolling shutter). Traffic is sampled
 once per tick, at its end.
 """
@@ -21,6 +21,7 @@ from ladfn_sumo.geometry import planar_pose
 from ladfn_sumo.sensor.body import Body, BodyConfig, BodyTrack, PlanarMotion
 from ladfn_sumo.sensor.imu import Imu, ImuConfig, ImuSamples
 from ladfn_sumo.sensor.lidar import Lidar, LidarConfig, Scan
+from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeeds, WheelSpeedSensor
 from ladfn_sumo.simulation.bridge import StepEvents, SumoBridge, SumoConfig
 from ladfn_sumo.simulation.network import RoadNetwork, RouteFrame, load_network, route_frame
 from ladfn_sumo.simulation.scenario import Scenario
@@ -41,6 +42,7 @@ class Tick:
     sensor: np.ndarray  # 4x4 the LIDAR's true world pose at the sweep's end (the sprung body's motion in it)
     imu: ImuSamples | None = None  # the tick's inertial samples (the first tick's: with the pre-roll at standstill)
     signals: dict[str, str] = field(default_factory=dict)  # the watched traffic lights' states at the tick's end
+    wheels: WheelSpeeds | None = None  # the tick's wheel-speed reports
 
 
 class CoSimulation:
@@ -54,6 +56,7 @@ class CoSimulation:
         sumo: SumoConfig | None = None,
         body: BodyConfig | None = None,
         imu: ImuConfig | None = None,
+        wheels: WheelConfig | None = None,
     ) -> None:
         self.scenario = scenario
         self.network: RoadNetwork = load_network(scenario.net_file)
@@ -66,6 +69,8 @@ class CoSimulation:
         world_seed = (world or WorldConfig()).seed
         self.body = Body(body, np.random.default_rng([world_seed, 2])) if body.enabled else None  # the road's profile
         self.imu = Imu(imu, self.lidar.mount(), np.random.default_rng([seed, 3])) if imu.enabled else None
+        wheels = wheels or WheelConfig(enabled=False)
+        self.wheels = WheelSpeedSensor(wheels, np.random.default_rng([seed, 4])) if wheels.enabled else None
         self._substeps = max(1, int(round(imu.rate * self.step_length))) if imu.enabled else 20
         self._clock = 0.0  # [s] the run's, 0 at the start
         self.lights: tuple[str, ...] = ()  # the traffic lights whose states each tick reports (watch)
@@ -123,24 +128,29 @@ class CoSimulation:
         clock = self._lap("sumo", clock)
         self.world.set_vehicles(traffic)
         clock = self._lap("world", clock)
-        imu = self._ride(next_pose, motion) if self.body or self.imu else None
+        motion = motion or self._motion(next_pose)
+        imu = self._ride(motion) if self.body or self.imu else None
+        wheels = self.wheels.sample(motion) if self.wheels else None
         self._sensor = self.sensor_pose(next_pose)
         clock = self._lap("body", clock)
         scan = self.lidar.scan(start, self._sensor)
         self._lap("lidar", clock)
         self.ego_pose = next_pose
-        return Tick(self.bridge.time, scan, traffic, events, self._sensor, imu, signals)
+        return Tick(self.bridge.time, scan, traffic, events, self._sensor, imu, signals, wheels)
 
     def watch(self, lights: set[str] | tuple[str, ...]) -> None:
         """Report these traffic lights' states with every tick."""
         self.lights = tuple(sorted(lights))
 
-    def _ride(self, next_pose, motion: PlanarMotion | None) -> ImuSamples | None:
+    def _motion(self, next_pose) -> PlanarMotion:
+        """The default path through a tick: along the heading at the tick's mean speed."""
+        dt = self.step_length
+        distance = float(np.hypot(next_pose[0] - self.ego_pose[0], next_pose[1] - self.ego_pose[1]))
+        return PlanarMotion.between(self.ego_pose[2], next_pose[2], distance / dt, distance / dt, 0.0, dt)
+
+    def _ride(self, motion: PlanarMotion) -> ImuSamples | None:
         """The body through the tick and the IMU's samples along it."""
         dt = self.step_length
-        if motion is None:  # along its heading at the tick's mean speed
-            distance = float(np.hypot(next_pose[0] - self.ego_pose[0], next_pose[1] - self.ego_pose[1]))
-            motion = PlanarMotion.between(self.ego_pose[2], next_pose[2], distance / dt, distance / dt, 0.0, dt)
         track = self.body.advance(motion, self._substeps) if self.body else \
             BodyTrack.still(dt * np.arange(1, self._substeps + 1) / self._substeps)
         samples = self.imu.sample(self._clock, motion, track) if self.imu else None

@@ -59,6 +59,15 @@ def test_the_recording_holds_every_sweep_in_each_format(recorded):
     assert np.all(np.diff(imu[:, 0]) > 0) and imu[0, 0] < 0.0 and imu[0, 7] == 1.0  # the standstill pre-roll first
     assert np.median(np.diff(imu[:, 0])) <= 0.01  # >= 100 Hz
     assert abs(np.median(imu[imu[:, 7] == 1, 6]) - 9.81) < 0.2  # at rest: +g up, the IMU's z
+    wheels = np.loadtxt(rec / "wheels.csv", delimiter=",", skiprows=1)
+    np.testing.assert_allclose(np.diff(wheels[:, 0]), 0.02, atol=1e-9)  # 50 Hz from the start
+    assert wheels[-1, 0] == pytest.approx(metrics["ticks"] * meta["sweep_period_s"], abs=1e-6)
+    times, gt = read_tum(run / "gt.tum")  # the sensor's true speed on this straight road: the car's
+    truth = np.interp(wheels[:, 0], times[1:], np.linalg.norm(np.diff(gt[:, :2, 3], axis=0), axis=1) / np.diff(times))
+    moving = truth > 3.0
+    ratio = wheels[moving, 1:].mean(axis=1) / truth[moving]
+    assert 0.97 < np.median(ratio) < 1.03  # the radius error a car does not know: 0.5 % a sigma
+    assert meta["wheels"]["radius_m"] == 0.31 and meta["wheels"]["track_m"] == 1.6
 
 
 def test_evo_reads_the_kitti_and_tum_poses_as_the_runs_ground_truth(recorded):
@@ -139,6 +148,16 @@ def test_the_bag_reads_back_with_rosbags_and_evo(recorded):
         counts = {c.topic: c.msgcount for c in reader.connections}
         assert counts[topics["points"]] == counts[topics["truth"]] == meta["sweeps"]
         assert counts[topics["imu"]] == len(np.loadtxt(rec / "imu.csv", delimiter=",", skiprows=1))
+        wheels = np.loadtxt(rec / "wheels.csv", delimiter=",", skiprows=1)
+        assert counts[topics["wheels"]] == len(wheels)
+        joints = [c for c in reader.connections if c.topic == topics["wheels"]]
+        for k, (connection, _, raw) in enumerate(reader.messages(connections=joints)):
+            if k == 40:
+                msg = store.deserialize_cdr(raw, connection.msgtype)
+                assert list(msg.name) == ["rear_left_wheel_joint", "rear_right_wheel_joint"]
+                np.testing.assert_allclose(msg.velocity * meta["wheels"]["radius_m"], wheels[40, 1:], rtol=1e-12)
+                stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9 - offset
+                assert stamp == pytest.approx(wheels[40, 0], abs=1e-6)
         clouds = [c for c in reader.connections if c.topic == topics["points"]]
         for k, (connection, _, raw) in enumerate(reader.messages(connections=clouds)):
             if k == 3:

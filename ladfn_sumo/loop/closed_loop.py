@@ -46,7 +46,7 @@ class ClosedLoop:
         self.compiling = CompileClock()  # numba's compiles from here to the run's end (a first run only)
         try:
             self.sim = CoSimulation(scenario, config.run.seed, config.world, config.casting, config.lidar,
-                                    config.sumo, config.body, config.imu)
+                                    config.sumo, config.body, config.imu, config.wheels)
             self.compiling.into(self.sim.timing)
             self.estimate = Estimator(config, self.sim.timing)
             self.act = Actuator(config, config.sumo.step_length, self.sim.timing)

@@ -10,6 +10,9 @@ topic              type                        content
                                                from the sweep's start = the header stamp)
 /imu/data          sensor_msgs/Imu             frame ``imu``; angular rate, specific force;
                                                no orientation (covariance[0] = -1)
+/wheel_speeds      sensor_msgs/JointState      frame ``base_link``; velocity: the rear left
+                                               and right wheels' rates [rad/s] (the reported
+                                               speed over the nominal radius, meta.json)
 /ground_truth      nav_msgs/Odometry           the LIDAR's true pose at the sweep's end,
                                                frame ``odom`` (the first sweep's LIDAR
                                                frame), child ``velodyne``
@@ -30,7 +33,9 @@ from rosbags.typesys import Stores, get_typestore
 from scipy.spatial.transform import Rotation
 
 EPOCH = 100.0  # [s] bag time = run time + EPOCH
-TOPICS = {"points": "/velodyne_points", "imu": "/imu/data", "truth": "/ground_truth", "tf": "/tf_static"}
+TOPICS = {"points": "/velodyne_points", "imu": "/imu/data", "wheels": "/wheel_speeds", "truth": "/ground_truth",
+          "tf": "/tf_static"}
+WHEELS = ["rear_left_wheel_joint", "rear_right_wheel_joint"]
 POINT = np.dtype({"names": ["x", "y", "z", "intensity", "ring", "label", "time"],
                   "formats": ["<f4", "<f4", "<f4", "<f4", "<u2", "u1", "<f4"],
                   "offsets": [0, 4, 8, 12, 16, 18, 20], "itemsize": 24})
@@ -43,7 +48,8 @@ class BagWriter:
         self.writer = Writer(Path(path), version=8)
         self.writer.open()
         kinds = {"points": "sensor_msgs/msg/PointCloud2", "imu": "sensor_msgs/msg/Imu",
-                 "truth": "nav_msgs/msg/Odometry", "tf": "tf2_msgs/msg/TFMessage"}
+                 "wheels": "sensor_msgs/msg/JointState", "truth": "nav_msgs/msg/Odometry",
+                 "tf": "tf2_msgs/msg/TFMessage"}
         self.connections = {key: self.writer.add_connection(TOPICS[key], kinds[key], typestore=self.store)
                             for key in kinds}
         self.extrinsic_written = False
@@ -92,6 +98,17 @@ class BagWriter:
             self._write("imu", msg, ns)
         if not self.extrinsic_written:
             self._tf_static(samples.extrinsic, float(samples.time[0]))
+
+    def wheels(self, reports) -> None:
+        """Each wheel-speed report as a JointState: the rear wheels' rates [rad/s] (the
+        reported speed over the nominal radius), as ROS drivers publish wheel encoders."""
+        t = self.types
+        for k in range(len(reports.time)):
+            header, ns = self._header(float(reports.time[k]), "base_link")
+            msg = t["sensor_msgs/msg/JointState"](header=header, name=WHEELS, position=np.zeros(0),
+                                                  velocity=np.asarray(reports.speed[k] / reports.radius, dtype=float),
+                                                  effort=np.zeros(0))
+            self._write("wheels", msg, ns)
 
     def _tf_static(self, extrinsic: np.ndarray, t0: float) -> None:
         t = self.types

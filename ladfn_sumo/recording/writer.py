@@ -16,8 +16,12 @@ a run that fails or is interrupted leaves none of it):
 - ``gt.tum``: the same poses as TUM lines (time, position, quaternion x y z w).
 - ``imu.csv`` (with the IMU on): time [s], angular rate x y z [rad/s], specific force x y z
   [m/s^2] in the IMU's axes, ``rest`` (the car stood still), the standstill pre-roll first.
+- ``wheels.csv`` (with the wheel-speed sensors on): time [s], the rear left and right wheels'
+  speeds [m/s] as the car reports them (its nominal radius times the measured wheel rate;
+  ``meta.json``'s ``wheels`` has that radius and the track).
 - ``bag/``: a ROS 2 bag of the same (``recording.bag``: the sweeps as PointCloud2 with ring
-  and time, the IMU as Imu, the truth as Odometry, the IMU's mount on /tf_static).
+  and time, the IMU as Imu, the wheel rates as JointState, the truth as Odometry, the IMU's
+  mount on /tf_static).
 - ``run.rrd`` (with ``rerun-sdk`` installed: ``pip install 'ladfn_sumo[view]'``): the run to
   watch in the Rerun viewer (``recording.view``).
 - ``kiss_icp.yaml``: this project's ``kiss`` settings as KISS-ICP's own configuration:
@@ -96,6 +100,8 @@ class Recording:
         self.times: list[float] = []
         self.poses: list[np.ndarray] = []  # the true sensor poses, world
         self.imu: list[np.ndarray] = []
+        self.wheels: list[np.ndarray] = []
+        self.wheel_geometry: dict | None = None
         self.extrinsic: np.ndarray | None = None
         self.bag = self.view = None
         try:
@@ -136,6 +142,11 @@ class Recording:
             self.imu.append(np.column_stack([s.time, s.gyro, s.accel, s.rest.astype(float)]))
             self.extrinsic = s.extrinsic
             self.bag.imu(s)
+        if tick.wheels is not None:
+            w = tick.wheels
+            self.wheels.append(np.column_stack([w.time, w.speed]))
+            self.wheel_geometry = {"radius_m": w.radius, "track_m": w.track, "wheels": ["rear_left", "rear_right"]}
+            self.bag.wheels(w)
         if self.view is not None:
             along = np.linspace(0.0, path.length, min(600, int(path.length / 2.0) + 2)) if path is not None else None
             self.view.add(t, tick, estimated, path.position(along) if path is not None else None)
@@ -159,11 +170,15 @@ class Recording:
             header = "time,gyro_x,gyro_y,gyro_z,accel_x,accel_y,accel_z,rest"
             np.savetxt(self.stage / "imu.csv", rows, delimiter=",", header=header, comments="",
                        fmt=["%.17g"] * 7 + ["%d"])  # every digit: a replay gets the samples the loop had
+        if self.wheels:
+            np.savetxt(self.stage / "wheels.csv", np.vstack(self.wheels), delimiter=",",
+                       header="time,rear_left,rear_right", comments="", fmt="%.17g")
         from ladfn_sumo.recording.bag import EPOCH, TOPICS
 
         meta = {**self.meta, "sweeps": len(times), "bag": {"topics": TOPICS, "clock_offset_s": EPOCH},
                 "sweep_period_s": self.period, "first_sweep_world": first.tolist(),
                 "imu_in_lidar": None if self.extrinsic is None else np.asarray(self.extrinsic).tolist(),
+                "wheels": self.wheel_geometry,
                 "frames": {"sweeps": "lidar at each point's firing instant", "poses": "lidar at the sweep's end, "
                            "in the first sweep's lidar frame", "imu": "imu axes (imu_in_lidar: its pose in the lidar)"}}
         (self.stage / "meta.json").write_text(json.dumps(meta, indent=2) + "\n")

@@ -242,6 +242,10 @@ def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
     bad.write_text("lidar:\n  rnage: 50\n")
     done = _cli(short_scene, "--config", bad, "--quiet", "--out", tmp_path / "x")
     assert done.returncode == 2 and "lidar.rnage" in done.stderr
+    bad.write_text("wheels:\n  rate: 0\n")  # a sensor's setting out of range: one line naming the key
+    done = _cli(short_scene, "--config", bad, "--quiet", "--out", tmp_path / "x")
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "wheels.rate" in done.stderr
+    assert not (tmp_path / "x").exists()
 
 
 def test_a_flag_on_top_of_a_config_file_keeps_the_files_other_keys_of_that_section(tmp_path):
