@@ -243,7 +243,8 @@ def headline(source: Source, page: Path) -> str:
              "|---|---|---|---|---|"]
     for target, scenes in (("paper", "scenes 1-5"), ("family0", "family0 (20)")):
         driven = sweep.by_estimator(list(source.rows(target)))
-        for estimator, rows in sorted(driven.items(), key=lambda item: list(ESTIMATORS).index(item[0])):
+        order = {name: k for k, name in enumerate(ESTIMATORS)}  # the default first; a name not known, last
+        for estimator, rows in sorted(driven.items(), key=lambda item: order.get(item[0], len(order))):
             ladfn = [r for r in rows if r["label"].startswith("LADFN")]
             failed = f"{sum(r['end_reason'] != sweep.GOAL for r in ladfn)} of {len(ladfn)}"
             for judge in ["", *sweep.judges(rows)]:
