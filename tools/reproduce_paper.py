@@ -151,7 +151,10 @@ def report(out: Path, methods, ranges) -> list[dict]:
         sections.append(f"## {name}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
                         sweep.paired_markdown(subset))
         figure = out / ("comparison.png" if k == 0 else f"comparison_{name.replace(' ', '_')}.png")
-        comparison_figure(figure, summary, [m for m in sweep.METHODS if m in methods], ranges)
+        judge, _, driver = name.partition(" judging ")
+        title = f"drift as {judge} measured {driver}'s drives" if driver else f"drift as {name}, the driving " \
+            "estimator, measured it"
+        comparison_figure(figure, summary, [m for m in sweep.METHODS if m in methods], ranges, title)
     (out / "summary.md").write_text("\n".join(sections))
     return rows
 

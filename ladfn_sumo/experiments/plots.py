@@ -106,11 +106,12 @@ def _hatch(cell: dict) -> str | None:
     return hatch or None
 
 
-def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Sequence[float]) -> None:
+def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Sequence[float], title: str = "") -> None:
     """The paper's Fig. 5: a row per scene; average drift, final drift and final yaw offset;
     bars grouped by method, one per LIDAR range, error bars over seeds, hatched where any
-    run of the group ended in a collision (///) or left the road (...), both where both.
-    Writes ``path`` (PNG) and the same as PDF."""
+    run of the group ended in a collision (///) or left the road (...), both where both;
+    ``title`` above (which estimator measured the drift). Writes ``path`` (PNG) and the
+    same as PDF."""
     from pathlib import Path
 
     scenes = sorted({key[0] for key in summary})
@@ -120,7 +121,7 @@ def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Seque
     fig, axes = plt.subplots(len(scenes), 3, figsize=(13, 2.6 * len(scenes)), squeeze=False)
     width = 0.8 / max(len(methods), 1)
     for row, scene in enumerate(scenes):
-        for col, (metric, title) in enumerate(metrics):
+        for col, (metric, label) in enumerate(metrics):
             ax = axes[row, col]
             for k, method in enumerate(methods):
                 for j, rng in enumerate(ranges):
@@ -135,7 +136,7 @@ def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Seque
             ax.set_xticklabels([f"{r:g} m" for r in ranges])
             ax.grid(axis="y", alpha=0.3)
             if row == 0:
-                ax.set_title(title)
+                ax.set_title(label)
             if col == 0:
                 ax.set_ylabel(scene)
     handles, labels = axes[0, 0].get_legend_handles_labels()
@@ -143,7 +144,9 @@ def comparison_figure(path, summary: dict, methods: Sequence[str], ranges: Seque
         handles.append(plt.Rectangle((0, 0), 1, 1, facecolor="white", edgecolor="k", hatch=hatch))
         labels.append(meaning)
     fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
-    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.04, 1, 0.96 if title else 1))
     fig.savefig(path, dpi=130)
     fig.savefig(Path(path).with_suffix(".pdf"), metadata={"CreationDate": None})  # the same bytes every time
     plt.close(fig)

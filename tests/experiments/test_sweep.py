@@ -69,6 +69,12 @@ def test_figure_writer_makes_png_and_pdf(tmp_path):
     summary = sweep.summarise(_rows())
     comparison_figure(tmp_path / "fig.png", summary, ["Vanilla Stanley + F", "LADFN + F"], [45.0, 50.0])
     assert (tmp_path / "fig.png").stat().st_size > 10_000 and (tmp_path / "fig.pdf").is_file()
+    import matplotlib.image
+
+    comparison_figure(tmp_path / "titled.png", summary, ["Vanilla Stanley + F", "LADFN + F"], [45.0, 50.0],
+                      "drift as kiss measured loam's drives")
+    plain, titled = matplotlib.image.imread(tmp_path / "fig.png"), matplotlib.image.imread(tmp_path / "titled.png")
+    assert plain.shape == titled.shape and (plain[:25] != titled[:25]).any()  # the title in the top strip
 
 
 @pytest.fixture(scope="module")
