@@ -129,9 +129,9 @@ TARGETS: tuple[Target, ...] = (
            ("drives.csv", "summary.md"), 24.0),
     Target("kiss_probes", "what KISS-ICP's drift comes from: stretches (a), (c), (h) without the ground's returns, "
            "without range noise, at speed from the start, with a 64-beam sensor",
-           tuple(Step(f"python tools/calibrate_odometry.py --backends kiss --stretches a c h {flags} "
-                      f"--jobs 2 --out {{work}}/{folder}") for folder, flags in KISS_PROBES),
-           tuple(f"{folder}/summary.md" for folder, _ in KISS_PROBES), 15.0),
+           tuple(Step(f"python tools/calibrate_odometry.py --backends kiss --stretches a c h {flags} --jobs 2",
+                      f"{name}.md") for name, flags in KISS_PROBES),
+           tuple(f"{name}.md" for name, _ in KISS_PROBES), 10.0),
     Target("junctions", "30 seeded routes through signalled junctions, 4 methods, oracle and loam",
            (Step("python tools/junction_benchmark.py --jobs 2 --out {work}"),), ("results.csv", "summary.md"), 28.0),
     Target("planner_mdp", "the planners in their MDP: 1000 seeded states a variant",
@@ -194,8 +194,7 @@ def publish(target: Target, work: Path, dest: Path, record: dict) -> Path:
     staging = dest.parent / f".{dest.name}.partial"
     shutil.rmtree(staging, ignore_errors=True)
     staging.mkdir(parents=True)
-    for name in target.files:  # a name may be in a step's own folder ("no_ground/summary.md")
-        (staging / name).parent.mkdir(parents=True, exist_ok=True)
+    for name in target.files:
         shutil.copy2(work / name, staging / name)
     text, digest = configuration(target)
     (staging / "config.yaml").write_text(text)
