@@ -81,46 +81,48 @@ def estimators(backends: list[str], variants: list[str]) -> dict[str, dict]:
     """Name -> OdometryConfig fields: the estimators named (``odometry.base.ESTIMATORS``),
     then each variant ``name:key=value,key=value`` of the paper's LIDAR-only loam, or of
     KISS-ICP where its keys are ``kiss.KEY`` (checked here, before any drive)."""
-    from pydantic import ValidationError
-
     from ladfn_sumo.odometry.base import OdometryConfig, estimator_settings
 
     out = {name: estimator_settings(name) for name in backends}
     for spec in variants:
         name, _, pairs = spec.partition(":")
-        items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
-        if not name or not items or any(len(item) != 2 for item in items):
-            fail(f"--variant {spec!r}: expected NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
-        values = {key: yaml.safe_load(value) for key, value in items}
+        values = _pairs("--variant", spec, pairs if name else "",
+                        "NAME:key=value[,key=value], e.g. last-sweep:motion_window=1")
         if all(key.startswith("kiss.") for key in values):
             settings = {**estimator_settings("kiss"), "kiss": {key[5:]: value for key, value in values.items()}}
         else:
             settings = estimator_settings("loam-lidar", loam=values)
-        try:
-            OdometryConfig(**settings)
-        except ValidationError as err:
-            first = err.errors()[0]
-            fail(f"--variant {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
-        out[name] = settings
+        out[name] = _checked("--variant", spec, OdometryConfig, settings)
     return out
 
 
 def lidar_settings(spec: str) -> dict:
     """``--lidar key=value,...`` as the lidar section's fields, checked before any drive."""
-    from pydantic import ValidationError
-
     from ladfn_sumo.sensor.lidar import LidarConfig
 
-    items = [item.split("=", 1) for item in spec.split(",")] if spec else []
-    if any(len(item) != 2 for item in items):
-        fail(f"--lidar {spec!r}: expected KEY=VALUE[,KEY=VALUE], e.g. channels=64")
-    values = {key: yaml.safe_load(value) for key, value in items}
+    values = _pairs("--lidar", spec, spec, "KEY=VALUE[,KEY=VALUE], e.g. channels=64", empty=True)
+    return _checked("--lidar", spec, LidarConfig, values)
+
+
+def _pairs(flag: str, spec: str, pairs: str, expected: str, empty: bool = False) -> dict:
+    """``key=value,key=value`` as a dict of YAML values (none: only if ``empty``); a malformed
+    one: one line naming ``flag``."""
+    items = [item.split("=", 1) for item in pairs.split(",")] if pairs else []
+    if (not items and not empty) or any(len(item) != 2 for item in items):
+        fail(f"{flag} {spec!r}: expected {expected}")
+    return {key: yaml.safe_load(value) for key, value in items}
+
+
+def _checked(flag: str, spec: str, model, settings: dict) -> dict:
+    """``settings`` if ``model`` takes them, else one line naming ``flag`` and the first bad key."""
+    from pydantic import ValidationError
+
     try:
-        LidarConfig(**values)
+        model(**settings)
     except ValidationError as err:
         first = err.errors()[0]
-        fail(f"--lidar {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
-    return values
+        fail(f"{flag} {spec!r}: {'.'.join(map(str, first['loc']))}: {first['msg']}")
+    return settings
 
 
 def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:

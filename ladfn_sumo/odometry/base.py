@@ -59,8 +59,8 @@ def make_judges(config: OdometryConfig, lidar: LidarConfig) -> dict[str, Odometr
     None for a judge configured as the driving estimator is (a sweep judged by every estimator
     has one drive by each): its trajectory is the drive's own, registered once."""
     driver = config.model_copy(update={"judges": []})
-    return {name: None if judge_config(config, name) == driver else make_odometry(judge_config(config, name), lidar)
-            for name in config.judges}
+    judges = {name: judge_config(config, name) for name in config.judges}
+    return {name: None if judged == driver else make_odometry(judged, lidar) for name, judged in judges.items()}
 
 
 def make_odometry(config: OdometryConfig, lidar: LidarConfig,
