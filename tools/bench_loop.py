@@ -1,6 +1,6 @@
 #!/usr/bin/env python
-"""Benchmark the closed loop: for each stage (SUMO, world, the sprung body and the IMU,
-LIDAR, features and y_c, odometry, the judging estimators, planner, control, the recorder;
+"""Benchmark the closed loop: for each stage (SUMO, world, the sprung body, the IMU and the
+wheel speeds, LIDAR, features and y_c, odometry, the judging estimators, planner, control, the recorder;
 "other" is the rest) the median, p90 and mean ms a tick and its share, and the real-time factor,
 on scene 3 with the default settings (LADFN, loam with the IMU, 45 m).
 

@@ -142,18 +142,18 @@ def report(out: Path, methods, ranges) -> list[dict]:
     from ladfn_sumo.experiments.plots import comparison_figure
 
     rows = sweep.read_csv(out / "results.csv")
-    views = [(estimator, subset) for estimator, subset in sweep.by_estimator(rows).items()]
-    views += [(f"{judge} judging {estimator}", sweep.judged_rows(subset, judge)) for estimator, subset in views
+    driven = sweep.by_estimator(rows)
+    views = [(estimator, f"drift as {estimator}, the driving estimator, measured it", subset)
+             for estimator, subset in driven.items()]
+    views += [(f"{judge} judging {estimator}", f"drift as {judge} measured {estimator}'s drives",
+               sweep.judged_rows(subset, judge)) for estimator, subset in driven.items()
               for judge in sweep.judges(subset)]
     sections = [sweep.estimators_markdown(rows)] if len(views) > 1 else []
-    for k, (name, subset) in enumerate(views):  # each estimator's drives, then each as a judge measured them
+    for k, (name, title, subset) in enumerate(views):  # each estimator's drives, then each as a judge measured them
         summary = sweep.summarise(subset)
         sections.append(f"## {name}\n\n" + sweep.summary_markdown(summary, sweep.ratios(summary)) + "\n" +
                         sweep.paired_markdown(subset))
         figure = out / ("comparison.png" if k == 0 else f"comparison_{name.replace(' ', '_')}.png")
-        judge, _, driver = name.partition(" judging ")
-        title = f"drift as {judge} measured {driver}'s drives" if driver else f"drift as {name}, the driving " \
-            "estimator, measured it"
         comparison_figure(figure, summary, [m for m in sweep.METHODS if m in methods], ranges, title)
     (out / "summary.md").write_text("\n".join(sections))
     return rows

@@ -145,7 +145,8 @@ class Recording:
         if tick.wheels is not None:
             w = tick.wheels
             self.wheels.append(np.column_stack([w.time, w.speed]))
-            self.wheel_geometry = {"radius_m": w.radius, "track_m": w.track, "wheels": ["rear_left", "rear_right"]}
+            self.wheel_geometry = self.wheel_geometry or {"radius_m": w.radius, "track_m": w.track,
+                                                          "wheels": ["rear_left", "rear_right"]}
             self.bag.wheels(w)
         if self.view is not None:
             along = np.linspace(0.0, path.length, min(600, int(path.length / 2.0) + 2)) if path is not None else None
