@@ -64,6 +64,8 @@ def _shown(path: Path) -> str:
 
 SWEEP = ("results.csv", "summary.md", "comparison.png", "comparison.pdf", "comparison_loam-lidar.png",
          "comparison_loam-lidar.pdf")
+JUDGED = tuple(f"comparison_{judge}_judging_{driver}.{ext}" for driver, judge in
+               (("loam", "kiss"), ("loam", "loam-lidar"), ("loam-lidar", "kiss")) for ext in ("png", "pdf"))
 MAP = ("results.csv", "cells.csv", "summary.md", "heatmap.png")
 
 
@@ -85,10 +87,11 @@ TARGETS: tuple[Target, ...] = (
     Target("paper_lc3", "the same, loam, with SUMO's 3-s continuous lane changes",
            (Step("python tools/reproduce_paper.py --odometry loam --config {configs}/lc3.yaml --jobs 2 --out {work}"),),
            SWEEP[:4] + ("settings.yaml",), 27.0, settings="lc3.yaml"),
-    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar",
-           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 --jobs 2 "
-                 "--out {work}"),
-            Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 40.0),
+    Target("family0", "the comparison on the generated family0 (20 scenes, 45 m, seed 0), loam and loam-lidar, "
+           "each drive judged by kiss and loam-lidar",
+           (Step("python tools/reproduce_paper.py --scenes scenarios/family0 --seeds 1 --ranges 45 "
+                 "--judges kiss loam-lidar --jobs 2 --out {work}"),
+            Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + JUDGED + ("turn_cost.txt",), 95.0),
     Target("regime", "the regime map: facade band x traffic x estimator, 8 generated scenes a cell",
            (Step("python tools/regime_map.py --jobs 2 --out {work}"),
             Step("python tools/turn_cost.py {work}/runs --group '_(none|beside|between)_'", "turn_cost.txt")),

@@ -289,9 +289,12 @@ def judged_rows(rows: list[dict], judge: str) -> list[dict]:
 
 
 def judges(rows: list[dict]) -> list[str]:
-    """The judging estimators the rows hold figures of, in order."""
-    return list(dict.fromkeys(k[len("judge_"):-len("_avg_drift_m")] for row in rows for k in row
-                              if k.startswith("judge_") and k.endswith("_avg_drift_m")))
+    """The judging estimators the rows hold figures of, in order; not one that judged only its
+    own drives (its figures are the drives' own)."""
+    named = dict.fromkeys(k[len("judge_"):-len("_avg_drift_m")] for row in rows for k in row
+                          if k.startswith("judge_") and k.endswith("_avg_drift_m"))
+    return [judge for judge in named if any(row.get("odometry") != judge for row in rows
+                                            if f"judge_{judge}_avg_drift_m" in row)]
 
 
 def read_csv(path: Path) -> list[dict]:

@@ -89,3 +89,5 @@ def test_a_sweeps_rows_and_summary_carry_each_judges_drift_of_the_same_drives(tm
     assert "| loam | no filter | 2 | 1.00x [1.00, 1.00] |" in table
     assert "| kiss judging loam | no filter | 2 | 4.00x [2.00, 8.00] | 4.00x [2.00, 8.00] | — |" in table
     assert sweep.read_settings(None, ["kiss"]) == "odometry:\n  judges:\n  - kiss\n"
+    own = [{**row, "odometry": "kiss"} for row in back]  # kiss judging kiss's own drives: nothing to show
+    assert sweep.judges(own) == [] and sweep.judges(own + back) == ["kiss"]
