@@ -71,6 +71,20 @@ imu:
   accel_turn_on_bias: 0.01
   accel_bias_instability: 5.0e-05
   accel_scale_error: 0.01
+wheels:
+  enabled: true
+  rate: 50.0
+  teeth: 48
+  radius: 0.31
+  radius_error: 0.005
+  wheel_radius_error: 0.001
+  tooth_error: 0.002
+  timer: 1.0e-06
+  floor: 0.3
+  slip_stiffness: 15.0
+  rear_brake_share: 0.3
+  rear_load_share: 0.4
+  track: 1.6
 odometry:
   backend: loam
   threads: 0
@@ -83,6 +97,7 @@ odometry:
     max_num_iterations: 500
     convergence_criterion: 0.0001
     max_num_threads: 1
+    sparse: false
   loam:
     edge_voxel: 0.3
     plane_voxel: 0.5
@@ -111,6 +126,7 @@ odometry:
     bias_gain: 0.02
     tilt_window: 2.0
     degenerate_floor: 0.0
+  judges: []
 planner:
   model: null
   variant: vehicle
