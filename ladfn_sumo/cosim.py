@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ladfn_sumo.geometry import planar_pose
+from ladfn_sumo.geometry import invert, planar_pose
 from ladfn_sumo.sensor.body import Body, BodyConfig, BodyTrack, PlanarMotion
 from ladfn_sumo.sensor.imu import Imu, ImuConfig, ImuSamples
 from ladfn_sumo.sensor.lidar import Lidar, LidarConfig, Scan
@@ -70,7 +70,9 @@ class CoSimulation:
         self.body = Body(body, np.random.default_rng([world_seed, 2])) if body.enabled else None  # the road's profile
         self.imu = Imu(imu, self.lidar.mount(), np.random.default_rng([seed, 3])) if imu.enabled else None
         wheels = wheels or WheelConfig(enabled=False)
-        self.wheels = WheelSpeedSensor(wheels, np.random.default_rng([seed, 4])) if wheels.enabled else None
+        axle = invert(self.lidar.mount()) @ np.array([-0.5 * body.wheelbase, 0.0, 0.0, 1.0])  # half the wheelbase back
+        self.wheels = WheelSpeedSensor(wheels, np.random.default_rng([seed, 4]), tuple(axle[:3])) \
+            if wheels.enabled else None
         self._substeps = max(1, int(round(imu.rate * self.step_length))) if imu.enabled else 20
         self._clock = 0.0  # [s] the run's, 0 at the start
         self.lights: tuple[str, ...] = ()  # the traffic lights whose states each tick reports (watch)

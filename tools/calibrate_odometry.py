@@ -127,13 +127,14 @@ def _checked(flag: str, spec: str, model, settings: dict) -> dict:
 
 def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     """Record one stretch and seed, register it with every estimator (``threads``: this
-    worker's share of the cores; ``ride``: the sprung body and the IMU, or the flat car;
+    worker's share of the cores; ``ride``: the sprung body, the IMU and the wheel speeds, or the flat car;
     ``lidar``: the sensor's settings; ``drop``: labels whose returns no estimator gets)."""
     from ladfn_sumo.experiments.calibration import record_open_loop, replay
     from ladfn_sumo.odometry.base import OdometryConfig
     from ladfn_sumo.sensor.body import BodyConfig
     from ladfn_sumo.sensor.imu import ImuConfig
     from ladfn_sumo.sensor.lidar import LidarConfig
+    from ladfn_sumo.sensor.wheels import WheelConfig
     from ladfn_sumo.world.world import CastingConfig
 
     stretch, seed, named, ramp, threads, ride, lidar, drop = job
@@ -141,7 +142,7 @@ def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
                                  filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
                                  shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride),
-                                 lidar=LidarConfig(**lidar))
+                                 wheels=WheelConfig(enabled=ride), lidar=LidarConfig(**lidar))
     if drop:
         recording = replace(recording, scans=tuple(scan.select(~np.isin(scan.label, drop)) for scan in recording.scans))
     rows = []

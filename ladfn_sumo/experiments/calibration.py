@@ -22,6 +22,7 @@ from ladfn_sumo.odometry.filtering import drop_vehicles
 from ladfn_sumo.sensor.body import BodyConfig, PlanarMotion
 from ladfn_sumo.sensor.imu import ImuConfig, ImuSamples
 from ladfn_sumo.sensor.lidar import LidarConfig, Scan
+from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeeds
 from ladfn_sumo.simulation.scenario import load_scenario
 from ladfn_sumo.simulation.scripted import ScriptedEgo
 from ladfn_sumo.world.world import CastingConfig
@@ -36,6 +37,7 @@ class Recording:
     lidar: LidarConfig
     ramp_sweeps: int  # sweeps until the end of the start ramp
     imu: tuple[ImuSamples | None, ...] = ()  # each sweep's inertial samples (the first's with the pre-roll)
+    wheels: tuple[WheelSpeeds | None, ...] = ()  # each sweep's wheel-speed reports
 
 
 @dataclass(frozen=True)
@@ -77,14 +79,16 @@ def record_open_loop(
     shifts: tuple[tuple[float, float, float], ...] = (),
     body: BodyConfig | None = None,
     imu: ImuConfig | None = None,
+    wheels: WheelConfig | None = None,
 ) -> Recording:
     """Drive ``distance`` metres (default: the ego's run length) along Y = ``lateral``
     (default: the ego's start lane), from rest to the scenario's cruise speed in ``ramp``
     seconds, with ``shifts`` (``ScriptedEgo.shifts``: lane changes), and keep every sweep
-    and the inertial samples (``body``, ``imu``: the sprung body and the IMU; off when None)."""
+    and the inertial samples and wheel speeds (``body``, ``imu``, ``wheels``: the sprung body,
+    the IMU and the wheel-speed sensors; off when None)."""
     scenario = load_scenario(scenario_path)
     lidar = lidar or LidarConfig()
-    with CoSimulation(scenario, seed, lidar=lidar, casting=casting, body=body, imu=imu) as sim:
+    with CoSimulation(scenario, seed, lidar=lidar, casting=casting, body=body, imu=imu, wheels=wheels) as sim:
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp,
@@ -93,15 +97,16 @@ def record_open_loop(
         length = distance or scenario.run_length or 100.0
         ticks = int(round((length / scenario.cruise_speed + 0.5 * ramp) / dt))
         standing = sim.tick(ego.pose(0.0), _motion(ego, 0.0, 0.0)).imu  # settle on the line; this sweep is not used
-        scans, gt, inertial = [], [], []
+        scans, gt, inertial, speeds = [], [], [], []
         for k in range(1, ticks + 1):
             tick = sim.tick(ego.pose(k * dt), _motion(ego, (k - 1) * dt, dt))
             scans.append(drop_vehicles(tick.scan) if filter_vehicles else tick.scan)
             gt.append(tick.sensor)
             inertial.append(ImuSamples.join([standing, tick.imu]) if k == 1 and standing is not None else tick.imu)
+            speeds.append(tick.wheels)
     gt = np.asarray(gt)
     return Recording(tuple(scans), np.einsum("ij,njk->nik", invert(gt[0]), gt), lidar, int(round(ramp / dt)),
-                     tuple(inertial))
+                     tuple(inertial), tuple(speeds) if wheels is not None and wheels.enabled else ())
 
 
 def _motion(ego: ScriptedEgo, t: float, dt: float) -> PlanarMotion:
@@ -118,8 +123,9 @@ def replay(recording: Recording, odometry: OdometryConfig) -> OpenLoopRun:
     est, seconds = [], []
     for k, scan in enumerate(recording.scans):
         imu = recording.imu[k] if recording.imu else None
+        wheels = recording.wheels[k] if recording.wheels else None
         clock = time.perf_counter()
-        est.append(estimator.register(scan.points, scan.time, scan.ring, imu=imu))
+        est.append(estimator.register(scan.points, scan.time, scan.ring, imu=imu, wheels=wheels))
         seconds.append(time.perf_counter() - clock)
     return OpenLoopRun(recording.gt, np.asarray(est), np.asarray(seconds), recording.ramp_sweeps)
 

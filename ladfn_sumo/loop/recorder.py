@@ -40,6 +40,9 @@ TRACE = {
     "vehicle_share": "share of the sweep's returns on vehicles (before any filter)",
     "y_c": "the planner's feature centroid from this sweep's edges (paper's y_c; + = left)",
     "gap_m": "smallest box-to-box gap to a vehicle [m] (empty: none)",
+    "sigma_along_m": "the estimate's 1-sigma position along the route [m] (empty: an estimator without a covariance)",
+    "sigma_across_m": "the estimate's 1-sigma position across the route [m]",
+    "sigma_yaw_deg": "the estimate's 1-sigma heading [deg]",
 }
 # and, a judging estimator (odometry.judges) each, xy_error_<name>_m: |its estimate - truth| in the ground plane [m]
 LOST = 0.25  # a judge whose xy error exceeds this share of the distance driven (past 20 m) has lost the motion
@@ -94,11 +97,25 @@ class Recorder:
         self.teleported.update(tick.events.teleported)
         hits = len(tick.scan.label)
         self._rows.append({"speed_ms": car.speed, "target_ms": command.speed, "y_c": seen.y_c,
-                           "vehicle_share": float(np.count_nonzero(tick.scan.label == Label.VEHICLE)) / max(hits, 1)})
+                           "vehicle_share": float(np.count_nonzero(tick.scan.label == Label.VEHICLE)) / max(hits, 1),
+                           **self._sigmas(seen)})
         if len(self.times) % MAP_EVERY == 1:
             self._map_add(transform_points(seen.world_sensor, seen.scan.points))
         lap(self.timing, "record", clock)
         self._clock.append((time.perf_counter(), dict(self.timing)))  # the tick's end: its wall time and stages
+
+    def _sigmas(self, seen: Estimate) -> dict[str, float]:
+        """The estimate's 1-sigma along and across the route where it is, and in heading."""
+        if seen.covariance is None:
+            return {}
+        (s_est, _), = self.frame.to_frenet(np.array([seen.box[:2]]))
+        heading = float(self.frame.heading(s_est)[0])
+        along = np.array([math.cos(heading), math.sin(heading)])
+        across = np.array([-along[1], along[0]])
+        position = seen.covariance[3:5, 3:5]
+        return {"sigma_along_m": math.sqrt(along @ position @ along),
+                "sigma_across_m": math.sqrt(across @ position @ across),
+                "sigma_yaw_deg": math.degrees(math.sqrt(seen.covariance[2, 2]))}
 
     def judged(self, verdict: Verdict) -> None:
         self._rows[-1]["gap_m"] = verdict.gap

@@ -69,6 +69,8 @@ class Estimate:
     scan: Scan | None  # the sweep as the odometry received it (+F: without vehicle points); None before the first
     y_c: float  # the paper's feature centroid of this sweep's edges, in [-1, 1]
     judge_poses: tuple[tuple[str, np.ndarray], ...] = ()  # each judging estimator's 4x4 sensor pose: never steers
+    # 6x6 the estimate's covariance (rotation, translation about the sensor, world axes; the fused graph's), or None
+    covariance: np.ndarray | None = None
 
     @staticmethod
     def at_rest(box: VehicleBox) -> "Estimate":
@@ -96,7 +98,7 @@ class Estimator:
         if self._start is None:
             self._start = tick.sensor
         self.truth = invert(self._start) @ tick.sensor
-        pose = self.odometry.register(scan.points, scan.time, scan.ring, found=found, imu=tick.imu)
+        pose = self.odometry.register(scan.points, scan.time, scan.ring, found=found, imu=tick.imu, wheels=tick.wheels)
         clock = lap(self.timing, "odometry", clock)
         judge_poses = self._judge(scan, found, tick, pose)
         clock = lap(self.timing, "judges", clock)
@@ -105,14 +107,19 @@ class Estimator:
         box = (float(ego[0, 3]), float(ego[1, 3]), yaw_of(ego))
         y_c = self._centroid(transform_points(world_sensor, scan.points[found.less_sharp]), box, frame)
         lap(self.timing, "features", clock)
-        return Estimate(box, pose, self.truth, world_sensor, scan, y_c, judge_poses)
+        covariance = getattr(self.odometry, "covariance", None)
+        if covariance is not None:
+            turn = np.kron(np.eye(2), self._start[:3, :3])  # odometry frame -> world
+            covariance = turn @ covariance @ turn.T
+        return Estimate(box, pose, self.truth, world_sensor, scan, y_c, judge_poses, covariance)
 
     def _judge(self, scan: Scan, found, tick: Tick, pose: np.ndarray) -> tuple[tuple[str, np.ndarray], ...]:
         """Each judge's pose after this sweep: the sweep the driving estimator got, as copies
         (nothing a judge does reaches the drive); a judge that is the driving estimator's
         configuration has its ``pose``."""
         return tuple((name, pose.copy() if judge is None else
-                      judge.register(scan.points.copy(), scan.time.copy(), scan.ring.copy(), found=found, imu=tick.imu))
+                      judge.register(scan.points.copy(), scan.time.copy(), scan.ring.copy(), found=found, imu=tick.imu,
+                                     wheels=tick.wheels))
                      for name, judge in self.judges.items())
 
     def work(self) -> dict[str, int]:

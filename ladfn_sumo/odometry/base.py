@@ -23,7 +23,7 @@ from ladfn_sumo.sensor.lidar import LidarConfig
 
 class Odometry(Protocol):
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None,
-                 found=None, imu=None) -> np.ndarray: ...
+                 found=None, imu=None, wheels=None) -> np.ndarray: ...
 
 
 class OdometryConfig(BaseModel):

@@ -63,10 +63,10 @@ class KissOdometry:
         self._kiss = (SparseKissICP if settings.sparse else KissICP)(kiss_config(settings, max_range, min_range))
 
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None, found=None,
-                 imu=None) -> np.ndarray:
+                 imu=None, wheels=None) -> np.ndarray:
         """Pose of the sensor at the end of this sweep in the odometry frame (first = I):
         KISS-ICP deskews every point to the sweep's last instant. ``rings`` and
-        ``found`` (LOAM features) are not used, nor ``imu``: KISS-ICP's ``register_frame``
+        ``found`` (LOAM features) are not used, nor ``imu`` and ``wheels``: KISS-ICP's ``register_frame``
         takes no guess (it forms its own from its last motion), so it stays LIDAR-only."""
         self._kiss.register_frame(np.asarray(points, dtype=np.float64), np.asarray(times, dtype=np.float64))
         return self._kiss.last_pose.copy()

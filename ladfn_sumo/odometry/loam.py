@@ -47,12 +47,14 @@ from scipy.spatial.transform import Rotation
 
 from ladfn_sumo.geometry import invert, voxel_pick
 from ladfn_sumo.odometry import features
+from ladfn_sumo.odometry.fusion import Fusion, GraphSettings
 from ladfn_sumo.odometry.inertial import Inertial
 from ladfn_sumo.odometry.registration import (
     ALL,
     TILT_HELD,
     VERTICAL,
     deskew_to_world,
+    information,
     line_rows,
     plane_rows,
     solve_pairs,
@@ -60,6 +62,7 @@ from ladfn_sumo.odometry.registration import (
 from ladfn_sumo.odometry.voxel_map import VoxelMap, use_threads
 from ladfn_sumo.sensor.imu import ImuSamples
 from ladfn_sumo.sensor.lidar import LidarConfig
+from ladfn_sumo.sensor.wheels import WheelSpeeds
 
 LAYERS = ("edges", "surfaces", "ground")  # edge features; plane features off and on the ground
 FEATURE_RANGE = 20.0  # [m] a typical feature's distance, for how far a rotation moves it
@@ -95,8 +98,10 @@ class LoamSettings(BaseModel):
     deskew: Literal["rounds", "off"] = "rounds"
     deskew_rounds: int = Field(3, ge=1)  # at most (fewer when deskewing again moves no feature by ``repair``)
     # the car's IMU (odometry/inertial.py): "off" the paper's LIDAR-only LOAM; "gyro" the guess's and the
-    # deskew's rotation from the gyro; "full" roll and pitch also held to gravity. Without IMU samples: off
-    imu: Literal["off", "gyro", "full"] = "full"
+    # deskew's rotation from the gyro; "full" roll and pitch also held to gravity; "graph": the pose fused with
+    # the preintegrated IMU and the wheel speeds in one factor graph (odometry/fusion.py). Without IMU samples: off
+    imu: Literal["off", "gyro", "full", "graph"] = "full"
+    graph: GraphSettings = GraphSettings()  # "graph"'s noise figures
     bias_gain: float = Field(0.02, ge=0.0, le=1.0)  # a sweep's share of the LIDAR's word on the gyro's bias
     tilt_window: float = Field(2.0, gt=0.5)  # [s] "full": specific force and velocity averaged over this
     # LOAM's degeneracy test (Zhang, Kaess & Singh, ICRA 2016): a direction of the pose that the sweep's rows
@@ -125,25 +130,34 @@ class LoamOdometry:
                                     shape[name], s.geometry_every, ground=name == "ground") for name in LAYERS}
         self.sweeps = 0
         self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0, "degenerate": 0}  # over the run (bench_loop)
-        self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu != "off" else None
+        self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu in ("gyro", "full") else None
+        self.fusion = Fusion(s.graph) if s.imu == "graph" else None
+        self._guess: np.ndarray | None = None  # this sweep's end pose as the graph predicts it (None: no graph)
+        self.covariance: np.ndarray | None = None  # 6x6 of the last pose ("graph": rotation, translation, world axes)
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
         self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
 
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None,
-                 found: features.Features | None = None, imu: ImuSamples | None = None) -> np.ndarray:
+                 found: features.Features | None = None, imu: ImuSamples | None = None,
+                 wheels: WheelSpeeds | None = None) -> np.ndarray:
         """Pose of the sensor at the end of this sweep in the odometry frame (first = I).
 
         ``rings`` (the beam of each point) lets the features follow each scan line; without
         it they are recovered from the elevation angles. ``found``: this sweep's features
         if the caller already extracted them. ``imu``: the inertial samples since the last
-        sweep (used with ``imu`` gyro or full)."""
+        sweep (used with ``imu`` gyro, full or graph); ``wheels``: the wheel-speed reports
+        (graph)."""
         s = self.settings
-        self._gyro = None
+        self._gyro, self._guess = None, None
+        fused = self.fusion is not None and imu is not None and len(imu.time)
         if self.inertial is not None and imu is not None and len(imu.time):
             self.inertial.add(imu)
             self._gyro = self.inertial.rotation_vector()
+        if fused and self.fusion.started:
+            self._guess = self.fusion.predict(imu)
+            self._gyro = twist(invert(self.pose) @ self._guess)[3:]
         rings = beam_index(points, self.lidar) if rings is None else rings
         found = features.extract(points, rings) if found is None else found
         ground = features.ground_mask(points, rings, self.lidar.columns, self.ground_rings)
@@ -155,11 +169,18 @@ class LoamOdometry:
         previous, begin = self.pose, self.pose
         if self.sweeps > 0 and sum(len(layer) for layer in self.maps.values()) >= 10:
             begin, self.pose, pinned = self._align(clouds, previous)
-            if self._gyro is not None:
+            if self._guess is not None:
+                self.pose = self.fusion.update(self.pose, self._information(clouds, begin, self.pose), wheels)
+                self.covariance = self.fusion.covariance()
+            elif self._gyro is not None:
                 self.inertial.registered(float(imu.time[-1]), previous, self.pose)
             self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
             self._track_velocity(previous, pinned)
+        elif self._guess is not None:  # nothing to register against: the graph's word alone
+            self.pose = self.fusion.update(None, None, wheels)
         elif self.sweeps == 0:
+            if fused:
+                self.fusion.start(imu, wheels)
             self._track_velocity(previous, True)
         motion = self._deskew(twist(invert(begin) @ self.pose)) if s.deskew != "off" else np.zeros(6)
         for name, layer in self.maps.items():
@@ -177,7 +198,9 @@ class LoamOdometry:
         s = self.settings
         motion = np.mean(self.motions, axis=0) if self.motions else np.zeros(6)
         guess = previous @ untwist(self._deskew(motion))  # constant velocity; the gyro's rotation when there is one
-        if self._tilt_held():
+        if self._guess is not None:
+            guess = self._guess  # the graph's prediction: the last state moved by the preintegrated IMU
+        elif self._tilt_held():
             guess = self.inertial.with_tilt(guess)  # roll and pitch: the IMU's attitude
         wide = [s.kernel_start / 2**i for i in range(8) if s.kernel_start / 2**i > s.kernel] + [s.kernel]
         begin, end, inliers, degenerate = self._align_from(clouds, previous, guess,
@@ -237,9 +260,8 @@ class LoamOdometry:
         last kernel at the last pairing comes with the poses."""
         s = self.settings
         begin, end, inliers, degenerate = previous, guess, 1.0, np.zeros((6, 6))
-        group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
-        if self._tilt_held():  # the IMU holds roll and pitch: the rows move yaw and translation (ground: z)
-            group = {name: TILT_HELD[g] for name, g in group.items()}
+        group = self._groups()
+        floor = s.degenerate_floor if self._guess is None else 0.0  # the graph weighs each direction instead
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
             motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's
@@ -256,15 +278,40 @@ class LoamOdometry:
                     inliers = (float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel))
                                if len(src) else 0.0)
                     new_begin, new_end, degenerate = solve_pairs(src, foot, normal, groups, begin, end, kernel, s.steps,
-                                                                 s.converged, s.degenerate_floor, FEATURE_RANGE)
+                                                                 s.converged, floor, FEATURE_RANGE)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
                     if _moves(twist(change)) < s.repair:
                         break  # the pose barely moved: the pairs would not change
         return begin, end, inliers, degenerate
 
+    def _groups(self) -> dict[str, int]:
+        """The degrees of freedom each layer's rows move (LeGO-LOAM's ground: z, roll, pitch);
+        where the IMU holds roll and pitch (``full``; ``graph`` without ``lidar_tilt``), yaw and
+        translation (the ground: z)."""
+        s = self.settings
+        group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
+        if self._tilt_held() or (self._guess is not None and not s.graph.lidar_tilt):
+            group = {name: TILT_HELD[g] for name, g in group.items()}
+        return group
+
+    def _information(self, clouds: dict[str, "Cloud"], begin: np.ndarray, end: np.ndarray) -> np.ndarray:
+        """The registration's information about its end pose (6x6, rotation and translation
+        about the sensor, world axes): the rows paired anew at the solution, J^T W J at the
+        final kernel over the weighted residuals' variance (at least the graph's floor), over
+        the graph's inflation."""
+        s = self.settings
+        motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
+        src, foot, normal, groups, _ = self._pairs(clouds, motion, end, max(s.max_correspondence, s.kernel),
+                                                   self._groups())
+        matrix, squares, weights, rows = information(src, foot, normal, groups, end[:3, 3].copy(), s.kernel)
+        if rows < 10:
+            return np.zeros((6, 6))
+        variance = max(squares / max(weights - 6.0, 1.0), s.graph.lidar_noise_floor**2)
+        return matrix / (variance * s.graph.lidar_inflation)
+
     def _tilt_held(self) -> bool:
-        return self._gyro is not None and self.inertial.holds_tilt
+        return self._gyro is not None and self.inertial is not None and self.inertial.holds_tilt
 
     def _deskew(self, motion: np.ndarray) -> np.ndarray:
         """The sweep's motion (a twist) with its rotation from the gyro when there is one."""

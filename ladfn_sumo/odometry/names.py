@@ -10,6 +10,7 @@ ESTIMATORS = {
     "loam": {"backend": "loam", "loam": {"imu": "full"}},
     "loam-lidar": {"backend": "loam", "loam": {"imu": "off"}},
     "loam-gyro": {"backend": "loam", "loam": {"imu": "gyro"}},
+    "loam-fused": {"backend": "loam", "loam": {"imu": "graph"}},  # one factor graph of LIDAR, IMU and wheels
     "kiss": {"backend": "kiss"},
     "oracle": {"backend": "oracle"},  # the true pose: what the planner and the car do, drift aside
 }

@@ -19,5 +19,5 @@ class OracleOdometry:
         self._truth = truth
 
     def register(self, points: np.ndarray, times: np.ndarray, rings: np.ndarray | None = None,
-                 found=None, imu=None) -> np.ndarray:
+                 found=None, imu=None, wheels=None) -> np.ndarray:
         return np.array(self._truth(), dtype=float)

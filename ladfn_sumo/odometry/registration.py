@@ -186,6 +186,39 @@ def _degenerate(h, moved, floor, lever):
     return out
 
 
+@njit(cache=True)
+def information(src, foot, normal, group, centre, k):
+    """The rows' normal-equation matrix at the pose they were placed with: J^T W J over
+    (rotation about ``centre``, translation), world axes, each row weighted by Tukey's
+    kernel of width ``k`` (a degree of freedom no row may move gets nothing), and the
+    weighted residuals' sum of squares, the weights' sum and the rows counted — the
+    registration's information up to the residuals' variance (``loam``'s fused mode)."""
+    hee = np.zeros((6, 6))
+    jac = np.empty(6)
+    squares, weights, rows = 0.0, 0.0, 0
+    for i in range(len(src)):
+        n = normal[i]
+        r = n[0] * (src[i, 0] - foot[i, 0]) + n[1] * (src[i, 1] - foot[i, 1]) + n[2] * (src[i, 2] - foot[i, 2])
+        w = _weight(r, k)
+        if w == 0.0:
+            continue
+        rows += 1
+        squares += w * r * r
+        weights += w
+        a0, a1, a2 = src[i, 0] - centre[0], src[i, 1] - centre[1], src[i, 2] - centre[2]
+        jac[0], jac[1], jac[2] = a1 * n[2] - a2 * n[1], a2 * n[0] - a0 * n[2], a0 * n[1] - a1 * n[0]
+        jac[3], jac[4], jac[5] = n[0], n[1], n[2]
+        for a in range(6):
+            jac[a] *= _MASKS[group[i], a]
+        for a in range(6):
+            for c in range(a, 6):
+                hee[a, c] += w * jac[a] * jac[c]
+    for a in range(6):
+        for c in range(a):
+            hee[a, c] = hee[c, a]
+    return hee, squares, weights, rows
+
+
 @njit(cache=True, inline="always")
 def _move(p, centre, wx, wy, wz, vx, vy, vz):
     """p <- c + R(w) (p - c) + v in place, Rodrigues without allocating."""

@@ -1,5 +1,5 @@
-"""Replay: a recording's sweeps (and IMU samples) registered by any of this project's
-estimators, so a recording made once is the identical input for each of them."""
+"""Replay: a recording's sweeps (and IMU samples and wheel speeds) registered by any of this
+project's estimators, so a recording made once is the identical input for each of them."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ from ladfn_sumo.odometry.base import OdometryConfig, estimator_settings, make_od
 from ladfn_sumo.recording.writer import load_recording
 from ladfn_sumo.sensor.imu import ImuSamples
 from ladfn_sumo.sensor.lidar import LidarConfig
+from ladfn_sumo.sensor.wheels import WheelSpeeds
 from ladfn_sumo.world.labels import Label
 
 SLACK = 1e-4  # [s] a sample belongs to the sweep that ends at or just after it (the file's rounding)
@@ -29,6 +30,19 @@ def imu_by_sweep(folder: Path, times: np.ndarray, extrinsic) -> list[ImuSamples 
             for r in (rows[owner == k] for k in range(len(times)))]
 
 
+def wheels_by_sweep(folder: Path, times: np.ndarray, geometry: dict | None) -> list[WheelSpeeds | None]:
+    """The recording's wheel-speed reports split as the loop delivered them (none: a recording
+    made without the wheel-speed sensors, or before they carried the axle's position)."""
+    path = Path(folder) / "wheels.csv"
+    if not path.is_file() or not geometry or "axle_m" not in geometry:
+        return [None] * len(times)
+    rows = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    owner = np.searchsorted(times + SLACK, rows[:, 0], side="left")
+    axle = tuple(float(v) for v in geometry["axle_m"])
+    return [WheelSpeeds(r[:, 0], r[:, 1:3], float(geometry["track_m"]), float(geometry["radius_m"]), axle)
+            for r in (rows[owner == k] for k in range(len(times)))]
+
+
 def replay(folder: Path, estimator: str, drop_vehicles: bool = False, threads: int = 0):
     """``estimator`` (a name of ``odometry.base.ESTIMATORS``) over the recording in ``folder``;
     ``drop_vehicles``: "+F", the points labelled vehicle dropped. Returns the sweeps' times,
@@ -40,9 +54,11 @@ def replay(folder: Path, estimator: str, drop_vehicles: bool = False, threads: i
     current = {"k": 0}
     odometry = make_odometry(config, lidar, truth=lambda: truth[current["k"]])
     samples = imu_by_sweep(folder, times, meta.get("imu_in_lidar"))
+    wheels = wheels_by_sweep(folder, times, meta.get("wheels"))
     poses = []
     for k, sweep in enumerate(sweeps):
         current["k"] = k
         keep = sweep.label != Label.VEHICLE if drop_vehicles else slice(None)
-        poses.append(odometry.register(sweep.points[keep], sweep.time[keep], sweep.ring[keep], imu=samples[k]))
+        poses.append(odometry.register(sweep.points[keep], sweep.time[keep], sweep.ring[keep], imu=samples[k],
+                                     wheels=wheels[k]))
     return times, np.array(poses), truth

@@ -71,14 +71,17 @@ class WheelSpeeds:
     speed: np.ndarray  # (n, 2) [m/s] rear left, rear right: the nominal radius times the measured wheel rate
     track: float  # [m] between the two wheels (known to the estimator)
     radius: float  # [m] the nominal rolling radius the speeds were computed with (a wheel's rate: speed / radius)
+    axle: tuple[float, float, float] = (0.0, 0.0, 0.0)  # [m] the rear axle's centre on the ground, LIDAR frame (known)
 
 
 class WheelSpeedSensor:
     """The rear axle's two wheel-speed sensors, continuous across ticks (a tooth's edge, the
     window's edges and the wheel's angle carry over)."""
 
-    def __init__(self, config: WheelConfig, rng: np.random.Generator) -> None:
+    def __init__(self, config: WheelConfig, rng: np.random.Generator,
+                 axle: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
         self.config = c = config
+        self.axle = tuple(float(v) for v in axle)  # [m] the rear axle's centre on the ground in the LIDAR frame
         car = rng.normal(0.0, c.radius_error)
         self.radius = c.radius * (1.0 + car + rng.normal(0.0, c.wheel_radius_error, 2))  # [m] each wheel's true one
         pitch = 1.0 + rng.normal(0.0, c.tooth_error, (2, c.teeth))
@@ -128,7 +131,7 @@ class WheelSpeedSensor:
         keep = end - 1.0 / c.rate  # a window before the next report, and at least the last two edges
         self.history = [h[min(np.searchsorted(h, keep), max(len(h) - 2, 0)):] for h in self.history]
         self.clock = end
-        return WheelSpeeds(report_times, speed, c.track, c.radius)
+        return WheelSpeeds(report_times, speed, c.track, c.radius, self.axle)
 
     def _edges(self, angle: np.ndarray, times: np.ndarray, wheel: int) -> np.ndarray:
         """The times [s] the wheel's edges pass the sensor while its angle goes through ``angle``,

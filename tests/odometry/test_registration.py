@@ -154,11 +154,13 @@ def _with_preroll(samples, first: bool):
     return ImuSamples.join([before, samples])
 
 
-def _turning_drive(imu_mode: str, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def _turning_drive(imu_mode: str, seed: int = 0, launch: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Rolling-shutter sweeps of the yard: 5 at rest, then 5 m/s with a yaw rate stepping to
     0.6 rad/s (a sharp turn's onset, which a constant-velocity guess lags by a sweep), and
     the IMU's samples of that motion (200 Hz, the ASM330LHH's noise density, no bias): the
-    true and the estimated yaw of each sweep [rad]."""
+    true and the estimated yaw of each sweep [rad]. ``launch``: the fifth sweep reaches the
+    speed at 50 m/s^2 and the accelerometer reads it (an estimator that integrates the
+    accelerometer needs the speed's change; without, the speed steps from 0 to 5 m/s)."""
     from ladfn_sumo.sensor.imu import GRAVITY, ImuConfig, ImuSamples
 
     lidar = Lidar(LidarConfig(), _yard(), np.random.default_rng(seed))
@@ -171,10 +173,12 @@ def _turning_drive(imu_mode: str, seed: int = 0) -> tuple[np.ndarray, np.ndarray
         tau = dt * np.arange(1, 21) / 20
         yaw += rate * dt
         x, y = x + speed * dt * np.cos(yaw - 0.5 * rate * dt), y + speed * dt * np.sin(yaw - 0.5 * rate * dt)
+        surge = 50.0 if launch and k == 4 else 0.0  # [m/s^2]
+        x, y = x + 0.5 * surge * dt**2 * np.cos(yaw), y + 0.5 * surge * dt**2 * np.sin(yaw)
         end = planar_pose(x, y, yaw, z=1.8)
         scan = lidar.scan(pose, end)
         gyro = np.column_stack([np.zeros(20), np.zeros(20), np.full(20, rate)]) + rng.normal(0.0, noise, (20, 3))
-        accel = np.column_stack([np.zeros(20), np.full(20, speed * rate), np.full(20, GRAVITY)])
+        accel = np.column_stack([np.full(20, surge), np.full(20, speed * rate), np.full(20, GRAVITY)])
         time, rest = k * dt + tau, np.full(20, speed == 0.0)
         samples = _with_preroll(ImuSamples(time, gyro, accel, rest, np.eye(4)), k == 0)
         estimate.append(odometry.register(scan.points, scan.time, scan.ring, imu=samples))
@@ -223,16 +227,17 @@ def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
     assert degenerate[3, 3] == pytest.approx(1.0, abs=0.01) and np.trace(degenerate) == pytest.approx(1.0)
 
 
-def _accelerating_in_an_open_field(floor: float) -> tuple[float, float]:
+def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool = False) -> tuple[float, float]:
     """Ground and nothing else — the OSM sample's empty stretches — at rest for half a second,
-    then 2 m/s^2 straight ahead for 1.5 s, the IMU reading it exactly: the true and the
-    estimated distance driven."""
+    then 2 m/s^2 straight ahead for 1.5 s, the IMU reading it exactly (and, with ``wheels``,
+    the rear wheels at 50 Hz, their speed 1 % high): the true and the estimated distance driven."""
     from ladfn_sumo.sensor.imu import GRAVITY, ImuSamples
+    from ladfn_sumo.sensor.wheels import WheelSpeeds
 
     builder = SceneBuilder()
     builder.add(trimesh.creation.box(extents=(200.0, 200.0, 0.2), transform=_at(0, 0, -0.1)), Label.GROUND)
     lidar = Lidar(LidarConfig(), World(builder.scene(Layout(Polygon(), Polygon()))), np.random.default_rng(0))
-    odometry = LoamOdometry(LoamSettings(imu="full", degenerate_floor=floor), lidar.config)
+    odometry = LoamOdometry(LoamSettings(imu=imu, degenerate_floor=floor), lidar.config)
     dt, accel_x, pose, start = 0.1, 2.0, planar_pose(0.0, 0.0, 0.0, z=1.8), 0.5
     estimate = np.eye(4)
     for k in range(20):
@@ -243,7 +248,10 @@ def _accelerating_in_an_open_field(floor: float) -> tuple[float, float]:
         scan = lidar.scan(pose, end)
         accel = np.column_stack([np.where(time > start, accel_x, 0.0), np.zeros(20), np.full(20, GRAVITY)])
         samples = _with_preroll(ImuSamples(time, np.zeros((20, 3)), accel, time <= start, np.eye(4)), k == 0)
-        estimate = odometry.register(scan.points, scan.time, scan.ring, imu=samples)
+        reports = k * dt + dt * np.arange(1, 6) / 5
+        speed = 1.01 * accel_x * np.maximum(reports - start, 0.0)
+        read = WheelSpeeds(reports, np.c_[speed, speed], 1.6, 0.31, (-1.35, 0.0, -1.8)) if wheels else None
+        estimate = odometry.register(scan.points, scan.time, scan.ring, imu=samples, wheels=read)
         pose = end
     return float(pose[0, 3]), float(estimate[0, 3])
 
@@ -257,3 +265,54 @@ def test_where_no_row_pins_the_translation_the_accelerometer_carries_it():
     assert truth == pytest.approx(2.25)
     assert abs(stood) < 0.05
     assert carried == pytest.approx(truth, abs=0.05)
+
+
+def test_the_graph_weighs_each_direction_by_its_rows_no_floor_needed():
+    """The fused graph (``imu: graph``) in the open field with no degeneracy floor: the rows
+    pin z, roll and pitch only, and the preintegrated IMU carries x — with the wheels, to
+    their 1 % scale error."""
+    truth, fused = _accelerating_in_an_open_field(0.0, "graph")
+    assert fused == pytest.approx(truth, abs=0.05)
+    _, rolled = _accelerating_in_an_open_field(0.0, "graph", wheels=True)
+    assert rolled == pytest.approx(truth, rel=0.02)
+
+
+def test_with_the_graph_a_sharp_turns_onset_costs_no_heading():
+    truth, fused = _turning_drive("graph", launch=True)
+    assert np.degrees(np.abs(fused - truth)).max() < 0.05
+
+
+def test_the_wheel_factors_jacobians_are_its_errors_derivatives():
+    """The rear axle's velocity factor (pose, velocity, the wheels' scale) against central
+    differences on the manifold."""
+    import gtsam
+    from gtsam.symbol_shorthand import S, V, X
+
+    from ladfn_sumo.odometry.fusion import Fusion, GraphSettings
+    from ladfn_sumo.sensor.wheels import WheelSpeeds
+
+    fusion = Fusion(GraphSettings())
+    fusion.rate = np.array([0.01, -0.02, 0.3])
+    reports = WheelSpeeds(np.array([0.1]), np.array([[7.9, 8.1]]), 1.6, 0.31, (-1.35, 0.0, -1.8))
+    factor = fusion._wheel_factor(1, reports)
+    values = gtsam.Values()
+    pose = gtsam.Pose3(gtsam.Rot3.RzRyRx(0.05, -0.02, 0.7), np.array([3.0, 1.0, 0.2]))
+    values.insert(X(1), pose)
+    values.insert(V(1), np.array([6.0, 5.5, 0.1]))
+    values.insert(S(0), 1.004)
+    linear = factor.linearize(values)
+    analytic, _ = linear.jacobian()
+    sigmas = factor.noiseModel().sigmas()
+    numeric = np.zeros((3, 10))
+    for i in range(10):
+        step = np.zeros(10)
+        step[i] = 1e-6
+        errors = []
+        for sign in (1, -1):
+            moved = gtsam.Values()
+            moved.insert(X(1), pose.retract(sign * step[:6]))
+            moved.insert(V(1), values.atVector(V(1)) + sign * step[6:9])
+            moved.insert(S(0), 1.004 + sign * step[9])
+            errors.append(factor.unwhitenedError(moved))
+        numeric[:, i] = (errors[0] - errors[1]) / 2e-6
+    np.testing.assert_allclose(analytic, numeric / sigmas[:, None], rtol=1e-5, atol=1e-6)

@@ -1,0 +1,237 @@
+"""``loam``'s fused estimate (``loam.imu: graph``), as car-borne LIDAR-inertial systems make
+it (LIO-SAM: Shan et al., IROS 2020): one GTSAM factor graph, solved incrementally by iSAM2
+(Kaess et al., IJRR 2012) at each sweep, of
+
+- a state per sweep, at its end: the LIDAR's pose and velocity in the odometry frame and the
+  IMU's gyro and accelerometer biases;
+- the IMU's samples between two sweeps, preintegrated on the manifold (Forster et al., IEEE
+  T-RO 2017; ``CombinedImuFactor``, the biases a random walk) with the IMU's pose in the
+  LIDAR frame (the lever arm's centripetal terms are GTSAM's);
+- the rear wheels' speed at the sweep's end: the rear axle's velocity in the car's axes
+  (the LIDAR's, turned by the gyro's rate to the axle), forward the two wheels' mean over
+  the wheels' scale (one unknown of the run: the effective radius's error, which the graph
+  would otherwise take for an accelerometer bias, and that for a tilt), across and up zero
+  — the non-holonomic constraint of a rolling car;
+- the scan-to-map registration's pose (``loam.py``), weighted by the registration's own
+  normal-equation matrix at its solution, J^T W J over the residuals' variance: a direction
+  no row pins carries no weight, and the graph keeps the IMU's and the wheels' word there —
+  no floor, no threshold.
+
+The registration starts from the graph's prediction (the last state moved by the
+preintegrated IMU) and deskews with its rotation, as LIO-SAM's scan-to-map takes the IMU
+odometry's guess. The odometry frame is the first sweep's end; gravity in it is the mean
+specific force at standstill (the pre-roll), turned to that instant by the gyro — an
+accelerometer's constant bias at standstill is part of that reference, and the graph's
+accelerometer bias starts at zero.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gtsam
+import numpy as np
+from gtsam.symbol_shorthand import B, S, V, X
+from pydantic import BaseModel, ConfigDict, Field
+
+from ladfn_sumo.sensor.imu import ImuSamples
+from ladfn_sumo.sensor.wheels import WheelSpeeds
+
+GRAVITY = 9.80665  # [m/s^2] a datasheet's g
+
+
+class GraphSettings(BaseModel):
+    """The graph's figures: the estimator's own (a datasheet's and a car's), not the simulator's."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    # The IMU (ASM330LHH datasheet, as sensor/imu.py): noise densities, scaled for what preintegration does not
+    # model (the scale-factor errors, 1 %, the sprung body's vibration between samples)
+    gyro_noise: float = Field(0.005, gt=0.0)  # [deg/s/sqrt(Hz)]
+    accel_noise: float = Field(70e-6, gt=0.0)  # [g/sqrt(Hz)]
+    noise_scale: float = Field(10.0, ge=1.0)  # the densities the graph takes: the datasheet's times this
+    gyro_bias_walk: float = Field(3.0, ge=0.0)  # [deg/h] reached in BIAS_TIME (sensor/imu.py's class figure)
+    accel_bias_walk: float = Field(0.05e-3, ge=0.0)  # [g] reached in BIAS_TIME
+    gyro_bias_prior: float = Field(0.02, gt=0.0)  # [deg/s] 1 sigma about the mean rate at standstill
+    accel_bias_prior: float = Field(0.01, gt=0.0)  # [g] 1 sigma (the zero-g level class), about zero
+    # The wheels: the effective radius is off by 0.3-1 % and unknown (sensor/wheels.py), the tone ring quantises
+    wheel_scale_prior: float = Field(0.01, gt=0.0)  # 1 sigma of the wheels' scale (the effective radius's error)
+    wheel_speed_noise: float = Field(0.002, ge=0.0)  # 1 sigma, a share of the speed (a tooth's pitch error)
+    wheel_noise_floor: float = Field(0.03, gt=0.0)  # [m/s] 1 sigma at any speed (a tooth's quantum at 50 Hz)
+    wheel_stopped_noise: float = Field(0.2, gt=0.0)  # [m/s] a reading of 0: anything below the sensor's floor
+    lateral_noise: float = Field(0.05, gt=0.0)  # [m/s] the rear axle's side slip (tyres, a kinematic car's 0)
+    vertical_noise: float = Field(0.02, gt=0.0)  # [m/s] the body's heave and pitch over the axle at steady speed
+    # [deg/g] the body's pitch on its springs under a longitudinal acceleration (squat and dive: 1-2.5 on
+    # passenger cars, Gillespie ch. 3): the LIDAR's axes then tilt off the road's by that, and its velocity in
+    # them has an upward part; the vertical noise grows by it
+    pitch_gradient: float = Field(1.5, ge=0.0)
+    # The registration: the rows' residual variance (at least ``lidar_noise_floor`` squared) sets the scale; rows
+    # share map points and the deskew's error, so the independent rows' information is divided by this
+    lidar_noise_floor: float = Field(0.01, gt=0.0)  # [m]
+    lidar_inflation: float = Field(30.0, ge=1.0)
+    lidar_tilt: bool = False  # the rows move roll and pitch too (else the graph's IMU holds them)
+
+
+BIAS_TIME = 100.0  # [s] a bias walk's time to reach its instability (sensor/imu.py)
+# [rad/s/sqrt(s), m/s^2/sqrt(s)] the least bias walk the graph takes: a stiffer one is a near-equality between
+# consecutive biases that iSAM2's factorisation cannot take beside the other factors (indeterminate system)
+WALK_FLOOR = (1e-5, 1e-4)
+NO_WORD = 1e-6  # information [1/m^2, 1/rad^2] a registration gives a direction no row pins: none, numerically
+
+
+class Fusion:
+    """The graph of one run: ``start`` with the first sweep's samples, then per sweep
+    ``predict`` (the guess) and ``update`` (the fused pose)."""
+
+    def __init__(self, settings: GraphSettings) -> None:
+        self.settings = settings
+        parameters = gtsam.ISAM2Params()
+        parameters.setRelinearizeThreshold(0.01)
+        self.isam = gtsam.ISAM2(parameters)
+        self.k = -1  # the last state's index
+        self.params: gtsam.PreintegrationCombinedParams | None = None
+        self.pose, self.velocity = gtsam.Pose3(), np.zeros(3)
+        self.bias = gtsam.imuBias.ConstantBias()
+        self.pim: gtsam.PreintegratedCombinedMeasurements | None = None
+        self.predicted: gtsam.NavState | None = None
+        self.clock = 0.0  # [s] the last state's time
+        self.rate = np.zeros(3)  # [rad/s] the LIDAR's angular velocity at the last sample, its axes (bias taken out)
+        self.extrinsic = np.eye(4)
+
+    @property
+    def started(self) -> bool:
+        return self.k >= 0
+
+    def start(self, imu: ImuSamples, wheels: WheelSpeeds | None) -> None:
+        """The first state (the odometry frame's origin) from the first sweep's samples: the
+        gyro's bias and gravity from those at standstill."""
+        s = self.settings
+        self.extrinsic = imu.extrinsic
+        rest = imu.rest if imu.rest.any() else np.ones(len(imu.time), dtype=bool)
+        gyro_bias = imu.gyro[rest].mean(axis=0)
+        up = imu.accel[rest].mean(axis=0)  # IMU axes at standstill
+        moving = ~rest
+        if moving.any():  # the car moved before the first sweep's end: gravity turned to that instant
+            steps = np.diff(np.r_[imu.time[rest][-1] if rest.any() else imu.time[0], imu.time[moving]])
+            turn = gtsam.Rot3()
+            for rate, dt in zip(imu.gyro[moving] - gyro_bias, steps):
+                turn = turn.compose(gtsam.Rot3.Expmap(rate * dt))
+            up = turn.matrix().T @ up
+        up = imu.extrinsic[:3, :3] @ up  # LIDAR axes: the odometry frame's at its origin
+        self.params = self._parameters(-up)
+        self.bias = gtsam.imuBias.ConstantBias(np.zeros(3), gyro_bias)
+        self.clock = float(imu.time[-1])
+        self.k = 0
+        graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
+        graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Isotropic.Sigma(6, 1e-4)))
+        graph.add(gtsam.PriorFactorVector(V(0), np.zeros(3), gtsam.noiseModel.Isotropic.Sigma(3, 1.0)))
+        bias_sigmas = np.r_[[s.accel_bias_prior * GRAVITY] * 3, [math.radians(s.gyro_bias_prior)] * 3]
+        graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
+        graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
+        values.insert(S(0), 1.0)
+        self._rate(imu)
+        if wheels is not None and len(wheels.time):
+            graph.add(self._wheel_factor(0, wheels))
+        values.insert(X(0), self.pose)
+        values.insert(V(0), self.velocity)
+        values.insert(B(0), self.bias)
+        self._solve(graph, values)
+
+    def _parameters(self, gravity: np.ndarray) -> gtsam.PreintegrationCombinedParams:
+        s = self.settings
+        params = gtsam.PreintegrationCombinedParams(gravity)
+        gyro = math.radians(s.gyro_noise) * s.noise_scale  # [rad/s/sqrt(Hz)]
+        accel = s.accel_noise * GRAVITY * s.noise_scale  # [m/s^2/sqrt(Hz)]
+        params.setGyroscopeCovariance(np.eye(3) * gyro**2)
+        params.setAccelerometerCovariance(np.eye(3) * accel**2)
+        params.setIntegrationCovariance(np.eye(3) * 1e-8)
+        walk_gyro = math.radians(s.gyro_bias_walk / 3600.0) / math.sqrt(BIAS_TIME) * s.noise_scale  # [rad/s/sqrt(s)]
+        walk_accel = s.accel_bias_walk * GRAVITY / math.sqrt(BIAS_TIME) * s.noise_scale
+        params.setBiasOmegaCovariance(np.eye(3) * max(walk_gyro, WALK_FLOOR[0]) ** 2)
+        params.setBiasAccCovariance(np.eye(3) * max(walk_accel, WALK_FLOOR[1]) ** 2)
+        params.setBodyPSensor(gtsam.Pose3(self.extrinsic))  # the IMU in the LIDAR frame: the state is the LIDAR's
+        return params
+
+    def predict(self, imu: ImuSamples) -> np.ndarray:
+        """The next sweep's end pose (4x4) as the last state moved by this sweep's samples."""
+        self.pim = gtsam.PreintegratedCombinedMeasurements(self.params, self.bias)
+        clock = self.clock
+        for t, accel, gyro in zip(imu.time, imu.accel, imu.gyro):
+            if t > clock:
+                self.pim.integrateMeasurement(accel, gyro, float(t - clock))
+                clock = float(t)
+        self.clock = clock
+        self._rate(imu)
+        self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)
+        return self.predicted.pose().matrix()
+
+    def update(self, registered: np.ndarray | None, information: np.ndarray | None,
+               wheels: WheelSpeeds | None) -> np.ndarray:
+        """The fused end pose (4x4) of the sweep just predicted, with its registration's pose
+        and information (6x6 over a rotation and a translation of the pose in the odometry
+        frame's axes, about the sensor: ``registration.information`` scaled) — None: the
+        sweep was not registered."""
+        k = self.k = self.k + 1
+        graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
+        graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
+        if registered is not None and information is not None:
+            turn = np.kron(np.eye(2), registered[:3, :3])  # the pose's own axes -> the odometry frame's
+            local = turn.T @ information @ turn + np.eye(6) * NO_WORD
+            noise = gtsam.noiseModel.Gaussian.Information(0.5 * (local + local.T))
+            graph.add(gtsam.PriorFactorPose3(X(k), gtsam.Pose3(registered), noise))  # scan-to-map: LIO-SAM's
+        if wheels is not None and len(wheels.time):
+            graph.add(self._wheel_factor(k, wheels))
+        values.insert(X(k), self.predicted.pose())
+        values.insert(V(k), self.predicted.velocity())
+        values.insert(B(k), self.bias)
+        self._solve(graph, values)
+        return self.pose.matrix()
+
+    def covariance(self) -> np.ndarray:
+        """6x6 marginal covariance of the last pose: a rotation and a translation in the
+        odometry frame's axes, about the sensor."""
+        turn = np.kron(np.eye(2), self.pose.rotation().matrix())
+        return turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
+
+    def _solve(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values) -> None:
+        self.isam.update(graph, values)
+        k = self.k
+        self.pose = self.isam.calculateEstimatePose3(X(k))
+        self.velocity = np.asarray(self.isam.calculateEstimateVector(V(k)))
+        self.bias = self.isam.calculateEstimateConstantBias(B(k))
+
+    def _rate(self, imu: ImuSamples) -> None:
+        """The LIDAR's angular velocity at the samples' end (its axes), the bias taken out."""
+        last = imu.gyro[-min(len(imu.gyro), 4):].mean(axis=0) - self.bias.gyroscope()
+        self.rate = self.extrinsic[:3, :3] @ last
+
+    def _wheel_factor(self, k: int, wheels: WheelSpeeds) -> gtsam.CustomFactor:
+        """The rear axle's velocity in the LIDAR's axes at state ``k``: forward the wheels'
+        mean speed of the last report over the wheels' scale, across and up zero."""
+        s = self.settings
+        speed = float(np.mean(wheels.speed[-1]))
+        forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor) if speed > 0.0 else \
+            s.wheel_stopped_noise
+        span = float(wheels.time[-1] - wheels.time[0])
+        accel = float(np.mean(wheels.speed[-1] - wheels.speed[0])) / span if span > 0.0 else 0.0
+        vertical = math.hypot(s.vertical_noise, speed * math.radians(s.pitch_gradient) * abs(accel) / GRAVITY)
+        measured = np.array([speed, 0.0, 0.0])
+        spin = np.cross(self.rate, np.asarray(wheels.axle, dtype=float))  # the axle's velocity beyond the LIDAR's
+
+        def error(factor, values, jacobians):  # scale x (R^T v + w x axle) - (speed, 0, 0)
+            keys = factor.keys()
+            rotation = values.atPose3(keys[0]).rotation().matrix()
+            body = rotation.T @ values.atVector(keys[1])
+            scale = np.array([values.atDouble(keys[2]), 1.0, 1.0])
+            if jacobians is not None:
+                jacobians[0] = scale[:, None] * np.hstack([_skew(body), np.zeros((3, 3))])
+                jacobians[1] = scale[:, None] * rotation.T
+                jacobians[2] = np.array([[body[0] + spin[0]], [0.0], [0.0]])
+            return scale * (body + spin) - measured
+
+        noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([forward, s.lateral_noise, vertical]))
+        return gtsam.CustomFactor(noise, [X(k), V(k), S(0)], error)
+
+
+def _skew(v: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
