@@ -204,8 +204,11 @@ def summary(results: list, named: dict, args) -> str:
         ([f"the sensor with {args.lidar}"] if args.lidar else [])
     if probes:
         lines[0] += f" ({'; '.join(probes)})"
-    header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" for n in named)
-    lines.append(f"| stretch | {header} |\n|---|" + "---|---|---|---|" * len(named))
+    # an estimator with a covariance (loam-fused) also: the share of sweeps whose motion's NEES is inside its 95 % bound
+    consistent = {n for n in named if all("nees_inside_pct" in r[3] for r in results if r[0] == n)}
+    header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" + (f" | {n} NEES in 95 %" if n in consistent
+                                                                          else "") for n in named)
+    lines.append(f"| stretch | {header} |\n|---|" + "".join("---|" * (5 if n in consistent else 4) for n in named))
     for stretch in args.stretches:
         cells = []
         for name in named:
@@ -216,6 +219,8 @@ def summary(results: list, named: dict, args) -> str:
                              else f"{values.mean():.2f}")
             ms = np.concatenate([r[4] for r in rows])
             cells.append(f"{np.median(ms):.0f} / {np.percentile(ms, 90):.0f}")
+            if name in consistent:
+                cells.append(f"{np.mean([r[3]['nees_inside_pct'] for r in rows]):.0f}")
         lines.append(f"| {stretch} | " + " | ".join(cells) + " |")
     lines += ["", "registration time over every sweep of every stretch [ms]:"]
     base = np.concatenate([r[4] for r in results if r[0] == next(iter(named))])
@@ -233,10 +238,12 @@ def write_out(out: Path, results: list, text: str) -> None:
 
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(["stretch", "seed", "estimator", *COLUMNS, "ms_median", "ms_p90"])
+    nees = any("nees_inside_pct" in r[3] for r in results)  # a column where an estimator has a covariance
+    writer.writerow(["stretch", "seed", "estimator", *COLUMNS, "ms_median", "ms_p90", *(["nees_inside_pct"] * nees)])
     for name, stretch, seed, figures, ms in results:
         writer.writerow([stretch, seed, name, *(repr(float(figures[c])) for c in COLUMNS),
-                         f"{np.median(ms):.2f}", f"{np.percentile(ms, 90):.2f}"])
+                         f"{np.median(ms):.2f}", f"{np.percentile(ms, 90):.2f}",
+                         *([repr(float(figures.get("nees_inside_pct", float("nan"))))] * nees)])
     write_atomic(out / "drives.csv", buffer.getvalue())
     write_atomic(out / "summary.md", text)
 

@@ -12,7 +12,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import gtsam
 import numpy as np
+from scipy.stats import chi2
 
 from ladfn_sumo.cosim import CoSimulation
 from ladfn_sumo.geometry import invert
@@ -46,6 +48,8 @@ class OpenLoopRun:
     est: np.ndarray  # (n, 4, 4) the odometry's estimates
     seconds: np.ndarray  # (n,) wall time of each registration
     ramp_sweeps: int
+    # (n,) each sweep's NEES of its motion under the estimator's own covariance (NaN: none), or None: no covariance
+    nees: np.ndarray | None = None
 
     @property
     def seconds_per_sweep(self) -> float:
@@ -64,7 +68,15 @@ class OpenLoopRun:
             "ms_median": float(np.median(ms)),
             "ms_p90": float(np.percentile(ms, 90)),
             "ms_mean": float(ms.mean()),
+            **({"nees_inside_pct": self.nees_inside()} if self.nees is not None else {}),
         }
+
+    def nees_inside(self) -> float:
+        """The share [%] of the sweeps with a covariance whose motion's NEES lies inside the
+        chi-square 95 % bound (6 degrees of freedom): 95 for a consistent estimator, more for
+        an under-confident one, less for an over-confident one."""
+        known = self.nees[np.isfinite(self.nees)]
+        return float(100.0 * np.mean(known <= chi2.ppf(0.95, 6))) if len(known) else float("nan")
 
 
 def record_open_loop(
@@ -120,14 +132,29 @@ def _motion(ego: ScriptedEgo, t: float, dt: float) -> PlanarMotion:
 def replay(recording: Recording, odometry: OdometryConfig) -> OpenLoopRun:
     """Register every sweep of ``recording`` with a fresh estimator, timing each."""
     estimator = make_odometry(odometry, recording.lidar)
-    est, seconds = [], []
+    covariance = getattr(estimator, "increment_covariance", None)
+    est, seconds, nees = [], [], []
     for k, scan in enumerate(recording.scans):
         imu = recording.imu[k] if recording.imu else None
         wheels = recording.wheels[k] if recording.wheels else None
         clock = time.perf_counter()
         est.append(estimator.register(scan.points, scan.time, scan.ring, imu=imu, wheels=wheels))
         seconds.append(time.perf_counter() - clock)
-    return OpenLoopRun(recording.gt, np.asarray(est), np.asarray(seconds), recording.ramp_sweeps)
+        moved = covariance() if covariance is not None and k > 0 else None  # after the clock: not registration time
+        nees.append(increment_nees(recording.gt[k - 1:k + 1], np.asarray(est[-2:]), moved) if moved is not None
+                    else np.nan)
+    return OpenLoopRun(recording.gt, np.asarray(est), np.asarray(seconds), recording.ramp_sweeps,
+                       np.asarray(nees) if np.isfinite(nees).any() else None)
+
+
+def increment_nees(gt: np.ndarray, est: np.ndarray, covariance: np.ndarray) -> float:
+    """The normalised estimation error squared of one sweep's motion: the estimated motion
+    est[0]^-1 est[1] against the true gt[0]^-1 gt[1], as GTSAM's local coordinates (a
+    rotation and a translation in the motion's own axes), under ``covariance`` (6x6, the
+    same coordinates)."""
+    moved = gtsam.Pose3(invert(est[0]) @ est[1])
+    error = np.asarray(moved.localCoordinates(gtsam.Pose3(invert(gt[0]) @ gt[1])))
+    return float(error @ np.linalg.solve(covariance, error))
 
 
 def drive_open_loop(scenario_path: Path, odometry: OdometryConfig, **drive) -> OpenLoopRun:

@@ -60,11 +60,21 @@ class GraphSettings(BaseModel):
     wheel_noise_floor: float = Field(0.03, gt=0.0)  # [m/s] 1 sigma at any speed (a tooth's quantum at 50 Hz)
     wheel_stopped_noise: float = Field(0.2, gt=0.0)  # [m/s] a reading of 0: anything below the sensor's floor
     lateral_noise: float = Field(0.05, gt=0.0)  # [m/s] the rear axle's side slip (tyres, a kinematic car's 0)
+    # [deg/g] the rear tyres' slip angle per g of lateral acceleration (their cornering compliance, 2-4 deg/g:
+    # Gillespie ch. 6): the lateral noise grows by the speed times that angle in a bend
+    rear_slip_gradient: float = Field(3.0, ge=0.0)
     vertical_noise: float = Field(0.02, gt=0.0)  # [m/s] the body's heave and pitch over the axle at steady speed
     # [deg/g] the body's pitch on its springs under a longitudinal acceleration (squat and dive: 1-2.5 on
     # passenger cars, Gillespie ch. 3): the LIDAR's axes then tilt off the road's by that, and its velocity in
     # them has an upward part; the vertical noise grows by it
     pitch_gradient: float = Field(1.5, ge=0.0)
+    # a braked wheel turns slower than it rolls by the deceleration over its tyre's slip stiffness (about 15 wheel
+    # loads per unit slip, Pacejka ch. 1): the forward noise grows by that share of the speed
+    slip_stiffness: float = Field(15.0, gt=0.0)
+    # [m] the body pitches on its springs about a point between the axles (Gillespie ch. 3; the body model's box
+    # centre: half the 2.7 m wheelbase): the vertical is held there, where pitching moves the body least, the
+    # lateral at the rear axle, where a rolling car does not slide
+    pitch_centre_ahead: float = Field(1.35, ge=0.0)
     # The registration: the rows' residual variance (at least ``lidar_noise_floor`` squared) sets the scale; rows
     # share map points and the deskew's error, so the independent rows' information is divided by this
     lidar_noise_floor: float = Field(0.01, gt=0.0)  # [m]
@@ -193,6 +203,17 @@ class Fusion:
         turn = np.kron(np.eye(2), self.pose.rotation().matrix())
         return turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
 
+    def increment_covariance(self) -> np.ndarray:
+        """6x6 covariance of the last sweep's motion, X(k-1)^-1 X(k) (a rotation and a
+        translation in its own axes at the sweep's end: GTSAM's tangent), from the two
+        states' joint marginal — what a NEES of the pose increments checks."""
+        k = self.k
+        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector([X(k - 1), X(k)]))
+        blocks = [[joint.at(X(a), X(b)) for b in (k - 1, k)] for a in (k - 1, k)]
+        delta = self.isam.calculateEstimatePose3(X(k - 1)).between(self.pose)
+        turn = np.hstack([-delta.inverse().AdjointMap(), np.eye(6)])  # d(between)/d(X(k-1), X(k))
+        return turn @ np.block(blocks) @ turn.T
+
     def _solve(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values) -> None:
         self.isam.update(graph, values)
         k = self.k
@@ -206,19 +227,29 @@ class Fusion:
         self.rate = self.extrinsic[:3, :3] @ last
 
     def _wheel_factor(self, k: int, wheels: WheelSpeeds) -> gtsam.CustomFactor:
-        """The rear axle's velocity in the LIDAR's axes at state ``k``: forward the wheels'
-        mean speed of the last report over the wheels' scale, across and up zero."""
+        """The car's velocity in the LIDAR's axes at state ``k``: at the rear axle forward the
+        wheels' mean speed of the last report over the wheels' scale and across zero; above the
+        pitch centre up as the body's squat or dive under the wheels' acceleration tilts it."""
         s = self.settings
         speed = float(np.mean(wheels.speed[-1]))
-        forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor) if speed > 0.0 else \
-            s.wheel_stopped_noise
         span = float(wheels.time[-1] - wheels.time[0])
         accel = float(np.mean(wheels.speed[-1] - wheels.speed[0])) / span if span > 0.0 else 0.0
-        vertical = math.hypot(s.vertical_noise, speed * math.radians(s.pitch_gradient) * abs(accel) / GRAVITY)
-        measured = np.array([speed, 0.0, 0.0])
-        spin = np.cross(self.rate, np.asarray(wheels.axle, dtype=float))  # the axle's velocity beyond the LIDAR's
+        slip = speed * max(-accel, 0.0) / (s.slip_stiffness * GRAVITY)
+        forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor, slip) if speed > 0.0 else \
+            s.wheel_stopped_noise
+        # the body pitched nose up by the gradient under an acceleration (down under braking): the road's forward
+        # velocity has a part along the LIDAR's tilted up axis, expected -speed x pitch, as uncertain again (the
+        # body's response lags and overshoots the acceleration)
+        squat = speed * math.radians(s.pitch_gradient) * accel / GRAVITY
+        vertical = math.hypot(s.vertical_noise, squat)
+        bend = speed * abs(float(self.rate[2])) / GRAVITY  # [g] the lateral acceleration (speed x yaw rate)
+        lateral = math.hypot(s.lateral_noise, speed * math.radians(s.rear_slip_gradient) * bend)
+        measured = np.array([speed, 0.0, -squat])
+        axle = np.asarray(wheels.axle, dtype=float)
+        spin = np.cross(self.rate, axle)  # the rear axle's velocity beyond the LIDAR's (its forward and lateral)
+        spin[2] = np.cross(self.rate, axle + (s.pitch_centre_ahead, 0.0, 0.0))[2]  # the pitch centre's (its vertical)
 
-        def error(factor, values, jacobians):  # scale x (R^T v + w x axle) - (speed, 0, 0)
+        def error(factor, values, jacobians):  # scale x (R^T v + spin) - (speed, 0, -squat)
             keys = factor.keys()
             rotation = values.atPose3(keys[0]).rotation().matrix()
             body = rotation.T @ values.atVector(keys[1])
@@ -229,7 +260,7 @@ class Fusion:
                 jacobians[2] = np.array([[body[0] + spin[0]], [0.0], [0.0]])
             return scale * (body + spin) - measured
 
-        noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([forward, s.lateral_noise, vertical]))
+        noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([forward, lateral, vertical]))
         return gtsam.CustomFactor(noise, [X(k), V(k), S(0)], error)
 
 

@@ -178,6 +178,7 @@ class LoamOdometry:
             self._track_velocity(previous, pinned)
         elif self._guess is not None:  # nothing to register against: the graph's word alone
             self.pose = self.fusion.update(None, None, wheels)
+            self.covariance = self.fusion.covariance()
         elif self.sweeps == 0:
             if fused:
                 self.fusion.start(imu, wheels)
@@ -284,6 +285,11 @@ class LoamOdometry:
                     if _moves(twist(change)) < s.repair:
                         break  # the pose barely moved: the pairs would not change
         return begin, end, inliers, degenerate
+
+    def increment_covariance(self) -> np.ndarray | None:
+        """6x6 covariance of the last sweep's motion in its own axes (``graph``: the fused
+        graph's, ``Fusion.increment_covariance``), or None (no graph, or no motion yet)."""
+        return self.fusion.increment_covariance() if self.fusion is not None and self.fusion.k >= 1 else None
 
     def _groups(self) -> dict[str, int]:
         """The degrees of freedom each layer's rows move (LeGO-LOAM's ground: z, roll, pitch);

@@ -158,3 +158,20 @@ def test_the_start_ramps_error_is_read_at_the_ramps_end_and_is_nothing_without_a
     ramp = OpenLoopRun(gt, est, np.full(n, 0.01), ramp_sweeps=20).summary()["ramp_error_m"]
     assert ramp == pytest.approx(0.19)  # the 20th sweep, the ramp's end
     assert OpenLoopRun(gt, est, np.full(n, 0.01), ramp_sweeps=0).summary()["ramp_error_m"] == 0.0  # not the last
+
+
+def test_a_motions_nees_is_its_error_over_its_own_covariance_and_the_share_inside_reads_the_chi_square_bound():
+    from scipy.spatial.transform import Rotation
+
+    from ladfn_sumo.experiments.calibration import increment_nees
+
+    gt = np.repeat(np.eye(4)[None], 2, axis=0)
+    gt[1, :3, :3] = Rotation.from_euler("z", 0.3).as_matrix()  # a turn and a step: the motion's own axes matter
+    gt[1, :3, 3] = (1.0, 0.2, 0.0)
+    error = np.eye(4)
+    error[:3, 3] = (0.1, 0.0, -0.05)  # in the motion's axes at its end: 10 cm forward and 5 cm down too far
+    est = np.stack([gt[0], gt[1] @ np.linalg.inv(error)])
+    sigmas = np.array([0.01, 0.01, 0.01, 0.1, 0.2, 0.05])  # rotation [rad], translation [m]
+    assert increment_nees(gt, est, np.diag(sigmas**2)) == pytest.approx(1.0**2 + 1.0**2, rel=1e-6)
+    run = OpenLoopRun(gt, est, np.zeros(2), 0, nees=np.array([np.nan, 1.0, 12.0, 13.0, 2.0]))
+    assert run.summary()["nees_inside_pct"] == 75.0  # 12.59 is chi-square's 95 % bound for 6: 1, 12, 2 inside of 4

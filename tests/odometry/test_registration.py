@@ -316,3 +316,41 @@ def test_the_wheel_factors_jacobians_are_its_errors_derivatives():
             errors.append(factor.unwhitenedError(moved))
         numeric[:, i] = (errors[0] - errors[1]) / 2e-6
     np.testing.assert_allclose(analytic, numeric / sigmas[:, None], rtol=1e-5, atol=1e-6)
+
+
+def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_says():
+    """A car braking at 3 m/s^2 on a level road, its body pitched nose down by the graph's own
+    pitch gradient and turning at 0.2 rad/s: the LIDAR's velocity that makes the rear axle roll
+    along the road at the wheels' speed (no slide) and the pitch centre keep its height is the
+    factor's zero, and a LIDAR climbing at 0.2 m/s more (three times the dive's own part) is
+    more than 2 sigma off."""
+    import math
+
+    import gtsam
+    from gtsam.symbol_shorthand import S, V, X
+    from scipy.spatial.transform import Rotation
+
+    from ladfn_sumo.odometry.fusion import GRAVITY, Fusion, GraphSettings
+    from ladfn_sumo.sensor.wheels import WheelSpeeds
+
+    settings = GraphSettings()
+    speed, accel, rate = 8.0, -3.0, 0.2
+    dive = math.radians(settings.pitch_gradient) * accel / GRAVITY  # nose up > 0: here < 0
+    fusion = Fusion(settings)
+    fusion.rate = np.array([0.0, 0.0, rate])  # the LIDAR's axes ~ the car's: a yaw rate
+    reports = WheelSpeeds(np.array([0.0, 0.1]), np.array([[speed + 0.3, speed + 0.3], [speed, speed]]), 1.6, 0.31,
+                          (-1.35, 0.0, -1.8))
+    factor = fusion._wheel_factor(1, reports)
+    tilt = Rotation.from_euler("y", -dive).as_matrix()  # a nose-up pitch is a negative turn about y
+    axle = np.array([-1.35, 0.0, -1.8])
+    road = np.array([speed, 0.0, 0.0])  # the rear axle's velocity, road axes: along it
+    lidar_in_road = road - np.cross([0.0, 0.0, rate], tilt @ axle)  # the LIDAR's, road axes (the yaw's lever)
+    values = gtsam.Values()
+    values.insert(X(1), gtsam.Pose3(gtsam.Rot3(tilt), np.zeros(3)))
+    values.insert(V(1), lidar_in_road)
+    values.insert(S(0), 1.0)
+    sigmas = factor.noiseModel().sigmas()
+    assert np.all(np.abs(factor.unwhitenedError(values) / sigmas) < 0.1)
+    climbing = gtsam.Values(values)
+    climbing.update(V(1), lidar_in_road + np.array([0.0, 0.0, 0.2]))
+    assert abs(factor.unwhitenedError(climbing)[2] / sigmas[2]) > 2.0
