@@ -234,6 +234,9 @@ class Fusion:
         speed = float(np.mean(wheels.speed[-1]))
         span = float(wheels.time[-1] - wheels.time[0])
         accel = float(np.mean(wheels.speed[-1] - wheels.speed[0])) / span if span > 0.0 else 0.0
+        if speed > 0.0 and len(wheels.time) > 1:  # a report is the edges' mean over its period: half a period old
+            period = float(wheels.time[-1] - wheels.time[-2])
+            speed = max(speed + accel * (self.clock - float(wheels.time[-1]) + 0.5 * period), 0.0)
         slip = speed * max(-accel, 0.0) / (s.slip_stiffness * GRAVITY)
         forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor, slip) if speed > 0.0 else \
             s.wheel_stopped_noise
