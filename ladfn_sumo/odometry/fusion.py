@@ -78,7 +78,7 @@ class GraphSettings(BaseModel):
     # The registration: the rows' residual variance (at least ``lidar_noise_floor`` squared) sets the scale; rows
     # share map points and the deskew's error, so the independent rows' information is divided by this
     lidar_noise_floor: float = Field(0.01, gt=0.0)  # [m]
-    lidar_inflation: float = Field(30.0, ge=1.0)
+    lidar_inflation: float = Field(30.0, ge=1.0)  # the rows' information over this (they are not independent)
     lidar_tilt: bool = False  # the rows move roll and pitch too (else the graph's IMU holds them)
 
 

@@ -249,7 +249,7 @@ def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool
         accel = np.column_stack([np.where(time > start, accel_x, 0.0), np.zeros(20), np.full(20, GRAVITY)])
         samples = _with_preroll(ImuSamples(time, np.zeros((20, 3)), accel, time <= start, np.eye(4)), k == 0)
         reports = k * dt + dt * np.arange(1, 6) / 5
-        speed = 1.01 * accel_x * np.maximum(reports - start, 0.0)
+        speed = 1.01 * accel_x * np.maximum(reports - 0.01 - start, 0.0)  # a report: its 20 ms period's mean
         read = WheelSpeeds(reports, np.c_[speed, speed], 1.6, 0.31, (-1.35, 0.0, -1.8)) if wheels else None
         estimate = odometry.register(scan.points, scan.time, scan.ring, imu=samples, wheels=read)
         pose = end
@@ -338,7 +338,9 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     dive = math.radians(settings.pitch_gradient) * accel / GRAVITY  # nose up > 0: here < 0
     fusion = Fusion(settings)
     fusion.rate = np.array([0.0, 0.0, rate])  # the LIDAR's axes ~ the car's: a yaw rate
-    reports = WheelSpeeds(np.array([0.0, 0.1]), np.array([[speed + 0.3, speed + 0.3], [speed, speed]]), 1.6, 0.31,
+    fusion.clock = 0.1  # the state's instant: the last report's
+    last = speed - accel * 0.05  # a report is its period's mean: the speed half a period before
+    reports = WheelSpeeds(np.array([0.0, 0.1]), np.array([[last + 0.3, last + 0.3], [last, last]]), 1.6, 0.31,
                           (-1.35, 0.0, -1.8))
     factor = fusion._wheel_factor(1, reports)
     tilt = Rotation.from_euler("y", -dive).as_matrix()  # a nose-up pitch is a negative turn about y
