@@ -1,6 +1,7 @@
 #!/usr/bin/env python
 """Benchmark the closed loop: for each stage (SUMO, world, the sprung body, the IMU and the
-wheel speeds, LIDAR, features and y_c, odometry, the judging estimators, planner, control, the recorder;
+wheel speeds, LIDAR, features and y_c, odometry, the fused graph (loam-fused:
+preintegration and iSAM2, out of the odometry's time), the judging estimators, planner, control, the recorder;
 "other" is the rest) the median, p90 and mean ms a tick and its share, and the real-time factor,
 on scene 3 with the default settings (LADFN, loam with the IMU, 45 m).
 
@@ -30,7 +31,7 @@ from ladfn_sumo.odometry.names import ESTIMATORS, JUDGES, estimator_settings
 from ladfn_sumo.simulation.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parent.parent
-STAGES = ["sumo", "world", "body", "lidar", "features", "odometry", "judges", "planner", "control", "record"]
+STAGES = ["sumo", "world", "body", "lidar", "features", "odometry", "graph", "judges", "planner", "control", "record"]
 
 
 def bench(scenario: Path, method: str, estimator: str, seed: int,
@@ -79,7 +80,8 @@ def main() -> None:
               f"{wall:.1f} s wall, real-time factor {simulated / wall:.2f}x" + (f"; a sweep: {work}" if work else ""))
     print("\n| stage | " + " | ".join(f"{name}: median / p90 / mean ms, share" for name in runs) + " |")
     print("|---|" + "---|" * len(runs))
-    for stage in STAGES + ["other", "tick"]:
+    shown = [s for s in STAGES if s != "graph" or any("graph" in ticks for ticks, *_ in runs.values())]  # loam-fused
+    for stage in shown + ["other", "tick"]:
         cells = []
         for ticks, _, _, n, _ in runs.values():
             ms = 1000 * ticks.get(stage, np.zeros(n))

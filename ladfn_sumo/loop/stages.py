@@ -87,6 +87,7 @@ class Estimator:
         self.yc_scale = config.run.yc_scale
         self.timing = timing
         self._start: np.ndarray | None = None  # the first sweep's world pose: the odometry frame's identity
+        self._graph = 0.0  # [s] the fused graph's time so far (odometry.graph_seconds)
 
     def __call__(self, tick: Tick, mount: np.ndarray, frame: RouteFrame) -> Estimate:
         """``tick``: the sweep, its inertial samples and the LIDAR's true pose at its end
@@ -100,6 +101,11 @@ class Estimator:
         self.truth = invert(self._start) @ tick.sensor
         pose = self.odometry.register(scan.points, scan.time, scan.ring, found=found, imu=tick.imu, wheels=tick.wheels)
         clock = lap(self.timing, "odometry", clock)
+        graph = getattr(self.odometry, "graph_seconds", None)
+        if graph is not None:  # the fused graph's share of the odometry: a stage of its own
+            self.timing["graph"] += graph - self._graph
+            self.timing["odometry"] -= graph - self._graph
+            self._graph = graph
         judge_poses = self._judge(scan, found, tick, pose)
         clock = lap(self.timing, "judges", clock)
         world_sensor = self._start @ pose

@@ -28,6 +28,7 @@ accelerometer bias starts at zero.
 from __future__ import annotations
 
 import math
+import time
 
 import gtsam
 import numpy as np
@@ -107,6 +108,7 @@ class Fusion:
         self.clock = 0.0  # [s] the last state's time
         self.rate = np.zeros(3)  # [rad/s] the LIDAR's angular velocity at the last sample, its axes (bias taken out)
         self.extrinsic = np.eye(4)
+        self.seconds = 0.0  # [s] spent in the graph over the run (preintegration, iSAM2): bench_loop's stage
 
     @property
     def started(self) -> bool:
@@ -164,6 +166,13 @@ class Fusion:
 
     def predict(self, imu: ImuSamples) -> np.ndarray:
         """The next sweep's end pose (4x4) as the last state moved by this sweep's samples."""
+        clock = time.perf_counter()
+        try:
+            return self._predict(imu)
+        finally:
+            self.seconds += time.perf_counter() - clock
+
+    def _predict(self, imu: ImuSamples) -> np.ndarray:
         self.pim = gtsam.PreintegratedCombinedMeasurements(self.params, self.bias)
         clock = self.clock
         for t, accel, gyro in zip(imu.time, imu.accel, imu.gyro):
@@ -181,6 +190,14 @@ class Fusion:
         and information (6x6 over a rotation and a translation of the pose in the odometry
         frame's axes, about the sensor: ``registration.information`` scaled) — None: the
         sweep was not registered."""
+        clock = time.perf_counter()
+        try:
+            return self._update(registered, information, wheels)
+        finally:
+            self.seconds += time.perf_counter() - clock
+
+    def _update(self, registered: np.ndarray | None, information: np.ndarray | None,
+                wheels: WheelSpeeds | None) -> np.ndarray:
         k = self.k = self.k + 1
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))

@@ -286,6 +286,11 @@ class LoamOdometry:
                         break  # the pose barely moved: the pairs would not change
         return begin, end, inliers, degenerate
 
+    @property
+    def graph_seconds(self) -> float | None:
+        """[s] the fused graph's time over the run (``graph``), or None: no graph."""
+        return self.fusion.seconds if self.fusion is not None else None
+
     def increment_covariance(self) -> np.ndarray | None:
         """6x6 covariance of the last sweep's motion in its own axes (``graph``: the fused
         graph's, ``Fusion.increment_covariance``), or None (no graph, or no motion yet)."""
