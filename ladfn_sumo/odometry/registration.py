@@ -115,25 +115,7 @@ def _step(src, foot, normal, group, centre, k, floor, lever):
     the degrees of freedom the rows move, whose eigenvalue is below ``floor`` (a rotation
     counted at ``lever``: ``_degenerate``), along which the step is taken out so the pose
     keeps its guess there; and each translation no row moves. ``floor`` 0: no test (zeros)."""
-    hee, ge = np.zeros((6, 6)), np.zeros(6)
-    jac = np.empty(6)
-    rows = 0
-    for i in range(len(src)):
-        n = normal[i]
-        r = n[0] * (src[i, 0] - foot[i, 0]) + n[1] * (src[i, 1] - foot[i, 1]) + n[2] * (src[i, 2] - foot[i, 2])
-        w = _weight(r, k)
-        if w == 0.0:
-            continue
-        rows += 1
-        a0, a1, a2 = src[i, 0] - centre[0], src[i, 1] - centre[1], src[i, 2] - centre[2]
-        jac[0], jac[1], jac[2] = a1 * n[2] - a2 * n[1], a2 * n[0] - a0 * n[2], a0 * n[1] - a1 * n[0]  # a x n
-        jac[3], jac[4], jac[5] = n[0], n[1], n[2]
-        for a in range(6):
-            jac[a] *= _MASKS[group[i], a]
-        for a in range(6):
-            ge[a] += w * r * jac[a]
-            for c in range(a, 6):
-                hee[a, c] += w * jac[a] * jac[c]
+    hee, ge, _, _, rows = _normal_equations(src, foot, normal, group, centre, k)
     degenerate = np.zeros((6, 6))
     step = np.zeros(6)
     if rows < 10:
@@ -193,7 +175,19 @@ def information(src, foot, normal, group, centre, k):
     kernel of width ``k`` (a degree of freedom no row may move gets nothing), and the
     weighted residuals' sum of squares, the weights' sum and the rows counted — the
     registration's information up to the residuals' variance (``loam``'s fused mode)."""
-    hee = np.zeros((6, 6))
+    hee, _, squares, weights, rows = _normal_equations(src, foot, normal, group, centre, k)
+    for a in range(6):
+        for c in range(a):
+            hee[a, c] = hee[c, a]
+    return hee, squares, weights, rows
+
+
+@njit(cache=True, inline="always")
+def _normal_equations(src, foot, normal, group, centre, k):
+    """The robust rows' J^T W J (its upper triangle) and J^T W r over (rotation about
+    ``centre``, translation), each row masked to the degrees of freedom its group may move;
+    the weighted residuals' sum of squares, the weights' sum and the rows with a weight."""
+    hee, ge = np.zeros((6, 6)), np.zeros(6)
     jac = np.empty(6)
     squares, weights, rows = 0.0, 0.0, 0
     for i in range(len(src)):
@@ -206,17 +200,15 @@ def information(src, foot, normal, group, centre, k):
         squares += w * r * r
         weights += w
         a0, a1, a2 = src[i, 0] - centre[0], src[i, 1] - centre[1], src[i, 2] - centre[2]
-        jac[0], jac[1], jac[2] = a1 * n[2] - a2 * n[1], a2 * n[0] - a0 * n[2], a0 * n[1] - a1 * n[0]
+        jac[0], jac[1], jac[2] = a1 * n[2] - a2 * n[1], a2 * n[0] - a0 * n[2], a0 * n[1] - a1 * n[0]  # a x n
         jac[3], jac[4], jac[5] = n[0], n[1], n[2]
         for a in range(6):
             jac[a] *= _MASKS[group[i], a]
         for a in range(6):
+            ge[a] += w * r * jac[a]
             for c in range(a, 6):
                 hee[a, c] += w * jac[a] * jac[c]
-    for a in range(6):
-        for c in range(a):
-            hee[a, c] = hee[c, a]
-    return hee, squares, weights, rows
+    return hee, ge, squares, weights, rows
 
 
 @njit(cache=True, inline="always")
