@@ -20,6 +20,15 @@ constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration`
   (f, g)       the rich stretch with a lane change to the left 40 m in, 3.5 m sideways
                over 30 m (yaw rate up to 9 deg/s) or over 15 m (up to 35 deg/s, what the
                closed loop's planner asks at worst): does rotation cost the estimator?
+  (j)          bare: the road, its sidewalks and curbs and the ground beside, nothing
+               else (no buildings, trees, poles, no procedural dressing): what the sweeps
+               of an OpenStreetMap arm past the last building see (the junction
+               benchmark's j002); lane centre
+  (k)          bare with a bend: 50 m straight, then 90 deg to the left at 60 m radius
+               (7.6 deg/s, 1.1 m/s^2 at 8 m/s), lane centre
+  (l)          the rich stretch starting among eight parked vans (four each side, nose to
+               tail, from 3 m behind the ego's front to 21 m ahead), filtered (+F): the
+               start among filtered vans of scene 3 + F and family0's g007 + F
 
 Each stretch and seed is driven once; its sweeps are kept and registered by every
 estimator in the same process, so all see the same input and the same machine load.
@@ -58,7 +67,7 @@ from ladfn_sumo.errors import check_numbers, fail
 from ladfn_sumo.odometry.names import ESTIMATORS
 from ladfn_sumo.world.labels import Label
 
-STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts))
+STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts)[, bare: no dressing])
     "(a) rich, lane centre": ("rich", 0.0, False, ()),
     "(b) rich, hugging the feature side": ("rich", 3.5, False, ()),
     "(c) poor: ground, sparse trees": ("poor", 0.0, False, ()),
@@ -72,6 +81,9 @@ STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (Scripte
     "(i) the same, hugging the feature side": ("far", 3.5, False, ()),
     "(f) rich, a lane change over 30 m": ("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
     "(g) rich, a lane change over 15 m": ("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
+    "(j) bare: road, curbs and ground only, lane centre": ("bare", 0.0, False, (), True),
+    "(k) bare, a 90 deg bend of 60 m radius": ("bare_bend", 0.0, False, (), True),
+    "(l) rich, starting among eight parked vans, filtered (+F)": ("parked_rich", 0.0, True, ()),
 }
 CODES = {name[1:name.index(")")]: name for name in STRETCHES}  # "a" -> "(a) rich, lane centre"
 COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
@@ -135,14 +147,16 @@ def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     from ladfn_sumo.sensor.imu import ImuConfig
     from ladfn_sumo.sensor.lidar import LidarConfig
     from ladfn_sumo.sensor.wheels import WheelConfig
+    from ladfn_sumo.world.static import WorldConfig
     from ladfn_sumo.world.world import CastingConfig
 
     stretch, seed, named, ramp, threads, ride, lidar, drop = job
-    scene, lateral, filtered, shifts = STRETCHES[stretch]
+    scene, lateral, filtered, shifts, *bare = STRETCHES[stretch]
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
                                  filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
                                  shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride),
-                                 wheels=WheelConfig(enabled=ride), lidar=LidarConfig(**lidar))
+                                 wheels=WheelConfig(enabled=ride), lidar=LidarConfig(**lidar),
+                                 world=WorldConfig(dressing="never") if bare else None)
     if drop:
         recording = replace(recording, scans=tuple(scan.select(~np.isin(scan.label, drop)) for scan in recording.scans))
     rows = []

@@ -28,6 +28,7 @@ from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeeds
 from ladfn_sumo.simulation.scenario import load_scenario
 from ladfn_sumo.simulation.scripted import ScriptedEgo
 from ladfn_sumo.world.world import CastingConfig
+from ladfn_sumo.world.static import WorldConfig
 
 
 @dataclass(frozen=True)
@@ -92,15 +93,17 @@ def record_open_loop(
     body: BodyConfig | None = None,
     imu: ImuConfig | None = None,
     wheels: WheelConfig | None = None,
+    world: WorldConfig | None = None,
 ) -> Recording:
     """Drive ``distance`` metres (default: the ego's run length) along Y = ``lateral``
     (default: the ego's start lane), from rest to the scenario's cruise speed in ``ramp``
     seconds, with ``shifts`` (``ScriptedEgo.shifts``: lane changes), and keep every sweep
     and the inertial samples and wheel speeds (``body``, ``imu``, ``wheels``: the sprung body,
-    the IMU and the wheel-speed sensors; off when None)."""
+    the IMU and the wheel-speed sensors; off when None; ``world``: the static world's settings)."""
     scenario = load_scenario(scenario_path)
     lidar = lidar or LidarConfig()
-    with CoSimulation(scenario, seed, lidar=lidar, casting=casting, body=body, imu=imu, wheels=wheels) as sim:
+    with CoSimulation(scenario, seed, world, lidar=lidar, casting=casting, body=body, imu=imu,
+                      wheels=wheels) as sim:
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp,

@@ -45,7 +45,15 @@ class ScriptedEgo:
         s = self.s0 + driven
         lateral, slope = self.offset(driven)
         x, y = self.frame.to_world(np.array([[s, lateral]]))[0]
-        return float(x), float(y), float(self.frame.heading(s)[0]) + math.atan(slope)
+        return float(x), float(y), self.heading(s) + math.atan(slope)
+
+    def heading(self, s: float) -> float:
+        """The centre line's yaw [rad] at s, linear in s between its segments' middles: a bend
+        drawn as a polyline turns the car at the bend's rate, not by a segment's angle at each
+        vertex (a straight line's yaw is its own)."""
+        line = self.frame.line
+        yaw = np.unwrap(np.arctan2(line.seg_dir[:, 1], line.seg_dir[:, 0]))
+        return float(np.interp(s, line.s[:-1] + 0.5 * line.seg_len, yaw))
 
     def offset(self, driven: float) -> tuple[float, float]:
         """Y [m] and dY/ds after ``driven`` metres (the lane changes' raised cosines)."""
