@@ -4,6 +4,8 @@ that a command line can offer the names before the estimators' compiled code loa
 
 from __future__ import annotations
 
+import copy
+
 # "loam" is the default, with the car's IMU (gyro and gravity); "loam-lidar" the paper's LIDAR-only
 # LOAM; "loam-gyro" takes the gyro only.
 ESTIMATORS = {
@@ -19,7 +21,7 @@ ESTIMATORS = {
 def estimator_settings(name: str, threads: int = 0, loam: dict | None = None) -> dict:
     """The OdometryConfig fields of estimator ``name`` (``ESTIMATORS``), with ``threads`` and
     further ``loam`` settings on top."""
-    settings = {**ESTIMATORS[name], "threads": threads}
+    settings = {**copy.deepcopy(ESTIMATORS[name]), "threads": threads}  # the caller's own: ESTIMATORS stays
     if loam:
         settings["loam"] = {**settings.get("loam", {}), **loam}
     return settings
