@@ -12,17 +12,22 @@ it (LIO-SAM: Shan et al., IROS 2020): one GTSAM factor graph, solved incremental
   the wheels' scale (one unknown of the run: the effective radius's error, which the graph
   would otherwise take for an accelerometer bias, and that for a tilt), across and up zero
   — the non-holonomic constraint of a rolling car;
-- the scan-to-map registration's pose (``loam.py``), weighted by the registration's own
-  normal-equation matrix at its solution, J^T W J over the residuals' variance: a direction
-  no row pins carries no weight, and the graph keeps the IMU's and the wheels' word there —
-  no floor, no threshold.
+- the scan-to-map registration's rows (``loam.py``), their cost linearised at the
+  registration's solution: the normal-equation matrix J^T W J and the gradient J^T W r over
+  the residuals' variance (``rows_factor``): a direction no row pins carries no weight, and
+  the graph keeps the IMU's and the wheels' word there — no floor, no threshold.
 
 The registration starts from the graph's prediction (the last state moved by the
 preintegrated IMU) and deskews with its rotation, as LIO-SAM's scan-to-map takes the IMU
-odometry's guess. The odometry frame is the first sweep's end; gravity in it is the mean
-specific force at standstill (the pre-roll), turned to that instant by the gyro — an
-accelerometer's constant bias at standstill is part of that reference, and the graph's
-accelerometer bias starts at zero.
+odometry's guess; with ``prior`` it also takes the prediction's covariance as its prior, an
+iterated filter's update (FAST-LIO: Xu & Zhang, RA-L 2021), so that where the rows pin
+nothing (a bare road's along-track) the solution stays with the prediction instead of
+sliding to whatever a few rows say — and the graph gets the rows' cost alone (their
+gradient there says what the prior held against them), the prediction not counted twice.
+The odometry frame is the first sweep's end; gravity in it is the mean specific force at
+standstill (the pre-roll), turned to that instant by the gyro — an accelerometer's constant
+bias at standstill is part of that reference, and the graph's accelerometer bias starts at
+zero.
 """
 
 from __future__ import annotations
@@ -81,6 +86,10 @@ class GraphSettings(BaseModel):
     lidar_noise_floor: float = Field(0.01, gt=0.0)  # [m]
     lidar_inflation: float = Field(30.0, ge=1.0)  # the rows' information over this (they are not independent)
     lidar_tilt: bool = False  # the rows move roll and pitch too (else the graph's IMU holds them)
+    # the registration takes the graph's prediction as its prior (an iterated filter's update, FAST-LIO's): where
+    # the rows pin nothing (a bare road's along-track) it stays with the IMU and the wheels instead of sliding to
+    # whatever the map's few rows say; the graph then takes the rows' cost alone, linearised there
+    prior: bool = True
 
 
 BIAS_TIME = 100.0  # [s] a bias walk's time to reach its instability (sensor/imu.py)
@@ -184,28 +193,41 @@ class Fusion:
         self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)
         return self.predicted.pose().matrix()
 
-    def update(self, registered: np.ndarray | None, information: np.ndarray | None,
+    def prediction_covariance(self) -> np.ndarray:
+        """6x6 covariance of the predicted pose about the last state's (a rotation and a
+        translation, odometry frame's axes, about the sensor): the preintegrated samples' own
+        and the last velocity's over the interval — what the registration may take as its
+        prior, the map being placed with the last states."""
+        clock = time.perf_counter()
+        rotation = self.pose.rotation().matrix()
+        own = np.asarray(self.pim.preintMeasCov())  # [rotation, position, velocity, biases], the last state's axes
+        interval = float(self.pim.deltaTij())
+        velocity = self.isam.marginalCovariance(V(self.k))
+        out = np.zeros((6, 6))
+        out[:3, :3] = rotation @ own[:3, :3] @ rotation.T
+        out[3:, 3:] = rotation @ own[3:6, 3:6] @ rotation.T + interval**2 * velocity
+        self.seconds += time.perf_counter() - clock
+        return out
+
+    def update(self, registered: np.ndarray | None, information: np.ndarray | None, gradient: np.ndarray | None,
                wheels: WheelSpeeds | None) -> np.ndarray:
         """The fused end pose (4x4) of the sweep just predicted, with its registration's pose
-        and information (6x6 over a rotation and a translation of the pose in the odometry
-        frame's axes, about the sensor: ``registration.information`` scaled) — None: the
-        sweep was not registered."""
+        and the rows' cost there linearised: information (6x6) and gradient (6) over a rotation
+        and a translation of the pose in the odometry frame's axes, about the sensor
+        (``registration.information`` scaled) — None: the sweep was not registered."""
         clock = time.perf_counter()
         try:
-            return self._update(registered, information, wheels)
+            return self._update(registered, information, gradient, wheels)
         finally:
             self.seconds += time.perf_counter() - clock
 
-    def _update(self, registered: np.ndarray | None, information: np.ndarray | None,
+    def _update(self, registered: np.ndarray | None, information: np.ndarray | None, gradient: np.ndarray | None,
                 wheels: WheelSpeeds | None) -> np.ndarray:
         k = self.k = self.k + 1
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
         if registered is not None and information is not None:
-            turn = np.kron(np.eye(2), registered[:3, :3])  # the pose's own axes -> the odometry frame's
-            local = turn.T @ information @ turn + np.eye(6) * NO_WORD
-            noise = gtsam.noiseModel.Gaussian.Information(0.5 * (local + local.T))
-            graph.add(gtsam.PriorFactorPose3(X(k), gtsam.Pose3(registered), noise))  # scan-to-map: LIO-SAM's
+            graph.add(rows_factor(X(k), registered, information, gradient))  # scan-to-map: LIO-SAM's
         if wheels is not None and len(wheels.time):
             graph.add(self._wheel_factor(k, wheels))
         values.insert(X(k), self.predicted.pose())
@@ -216,9 +238,12 @@ class Fusion:
 
     def covariance(self) -> np.ndarray:
         """6x6 marginal covariance of the last pose: a rotation and a translation in the
-        odometry frame's axes, about the sensor."""
+        odometry frame's axes, about the sensor (the graph's time)."""
+        clock = time.perf_counter()
         turn = np.kron(np.eye(2), self.pose.rotation().matrix())
-        return turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
+        out = turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
+        self.seconds += time.perf_counter() - clock
+        return out
 
     def increment_covariance(self) -> np.ndarray:
         """6x6 covariance of the last sweep's motion, X(k-1)^-1 X(k) (a rotation and a
@@ -282,6 +307,30 @@ class Fusion:
 
         noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([forward, lateral, vertical]))
         return gtsam.CustomFactor(noise, [X(k), V(k), S(0)], error)
+
+
+def rows_factor(key: int, registered: np.ndarray, information: np.ndarray, gradient: np.ndarray) -> gtsam.CustomFactor:
+    """The registration's rows' cost about the pose they were solved at (4x4), linearised:
+    0.5 |A d - b|^2, A^T A the information and -A^T b the gradient (6x6 and 6 over a rotation
+    about the sensor and a translation, the odometry frame's axes, as the registration's
+    coordinates), d the pose's offset from the registered one in those coordinates (the
+    rotation's log and the translation apart: a metre along the road moves no other
+    coordinate) — a Gaussian whose mean is where the rows alone would put the pose, finite or
+    not: a direction no row pins carries no weight."""
+    local = information + np.eye(6) * NO_WORD
+    root = np.linalg.cholesky(0.5 * (local + local.T)).T  # upper: root^T root = information
+    pull = np.linalg.solve(root.T, gradient)
+    rotation, position = registered[:3, :3].copy(), registered[:3, 3].copy()
+
+    def error(factor, values, jacobians):
+        pose = values.atPose3(factor.keys()[0])
+        turned = pose.rotation().matrix()
+        offset = np.r_[gtsam.Rot3.Logmap(gtsam.Rot3(turned @ rotation.T)), pose.translation() - position]
+        if jacobians is not None:  # a step (w, v) of the pose's own axes: w turned by its rotation, v too
+            jacobians[0] = root @ np.kron(np.eye(2), turned)
+        return root @ offset + pull
+
+    return gtsam.CustomFactor(gtsam.noiseModel.Unit.Create(6), [key], error)
 
 
 def _skew(v: np.ndarray) -> np.ndarray:

@@ -57,7 +57,7 @@ from ladfn_sumo.odometry.registration import (
     information,
     line_rows,
     plane_rows,
-    solve_pairs,
+    solve_pairs_with_prior,
 )
 from ladfn_sumo.odometry.voxel_map import VoxelMap, use_threads
 from ladfn_sumo.sensor.imu import ImuSamples
@@ -134,6 +134,8 @@ class LoamOdometry:
         self.fusion = Fusion(s.graph) if s.imu == "graph" else None
         self._guess: np.ndarray | None = None  # this sweep's end pose as the graph predicts it (None: no graph)
         self.covariance: np.ndarray | None = None  # 6x6 of the last pose ("graph": rotation, translation, world axes)
+        # [m^2] a row's residual variance times the graph's inflation, the last sweep's: the rows' units
+        self._row_scale = s.graph.lidar_noise_floor**2 * s.graph.lidar_inflation
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
         self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
@@ -170,14 +172,14 @@ class LoamOdometry:
         if self.sweeps > 0 and sum(len(layer) for layer in self.maps.values()) >= 10:
             begin, self.pose, pinned = self._align(clouds, previous)
             if self._guess is not None:
-                self.pose = self.fusion.update(self.pose, self._information(clouds, begin, self.pose), wheels)
+                self.pose = self.fusion.update(self.pose, *self._information(clouds, begin, self.pose), wheels)
                 self.covariance = self.fusion.covariance()
             elif self._gyro is not None:
                 self.inertial.registered(float(imu.time[-1]), previous, self.pose)
             self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
             self._track_velocity(previous, pinned)
         elif self._guess is not None:  # nothing to register against: the graph's word alone
-            self.pose = self.fusion.update(None, None, wheels)
+            self.pose = self.fusion.update(None, None, None, wheels)
             self.covariance = self.fusion.covariance()
         elif self.sweeps == 0:
             if fused:
@@ -263,6 +265,9 @@ class LoamOdometry:
         begin, end, inliers, degenerate = previous, guess, 1.0, np.zeros((6, 6))
         group = self._groups()
         floor = s.degenerate_floor if self._guess is None else 0.0  # the graph weighs each direction instead
+        # the graph's prediction as the registration's prior (its information over the motion since the last
+        # state); none without the graph
+        prior = self._prior() if self._guess is not None and s.graph.prior else np.zeros((6, 6))
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
             motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's
@@ -278,8 +283,9 @@ class LoamOdometry:
                                                                  group, ids if attempt == 0 else None)
                     inliers = (float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel))
                                if len(src) else 0.0)
-                    new_begin, new_end, degenerate = solve_pairs(src, foot, normal, groups, begin, end, kernel, s.steps,
-                                                                 s.converged, floor, FEATURE_RANGE)
+                    new_begin, new_end, degenerate = solve_pairs_with_prior(
+                        src, foot, normal, groups, begin, end, kernel, s.steps, s.converged, floor, FEATURE_RANGE,
+                        prior, guess)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
                     if _moves(twist(change)) < s.repair:
@@ -306,20 +312,38 @@ class LoamOdometry:
             group = {name: TILT_HELD[g] for name, g in group.items()}
         return group
 
-    def _information(self, clouds: dict[str, "Cloud"], begin: np.ndarray, end: np.ndarray) -> np.ndarray:
-        """The registration's information about its end pose (6x6, rotation and translation
-        about the sensor, world axes): the rows paired anew at the solution, J^T W J at the
-        final kernel over the weighted residuals' variance (at least the graph's floor), over
-        the graph's inflation."""
+    def _prior(self) -> np.ndarray:
+        """The graph's prediction's information over the degrees of freedom the rows may move
+        (yaw and translation where the graph's IMU holds the tilt, ``graph.lidar_tilt`` off;
+        else all six), as the registration's coordinates and in its rows' units: times the
+        rows' residual variance and inflation (the last sweep's), which the rows' own normal
+        equations leave out."""
+        g = self.settings.graph
+        free = np.arange(6) if g.lidar_tilt else np.arange(2, 6)
+        covariance = self.fusion.prediction_covariance()
+        out = np.zeros((6, 6))
+        out[np.ix_(free, free)] = np.linalg.inv(covariance[np.ix_(free, free)]) * self._row_scale
+        return out
+
+    def _information(self, clouds: dict[str, "Cloud"], begin: np.ndarray,
+                     end: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The registration's cost about its end pose, linearised: its information (6x6) and
+        gradient (6), rotation and translation about the sensor, world axes — the rows paired
+        anew at the solution, J^T W J and J^T W r at the final kernel, over the weighted
+        residuals' variance (at least the graph's floor) and the graph's inflation. With the
+        graph's prior in the registration the gradient is what the prior held against the
+        rows; without, about zero."""
         s = self.settings
         motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
         src, foot, normal, groups, _ = self._pairs(clouds, motion, end, max(s.max_correspondence, s.kernel),
                                                    self._groups())
-        matrix, squares, weights, rows = information(src, foot, normal, groups, end[:3, 3].copy(), s.kernel)
+        matrix, gradient, squares, weights, rows = information(src, foot, normal, groups, end[:3, 3].copy(),
+                                                               s.kernel)
         if rows < 10:
-            return np.zeros((6, 6))
-        variance = max(squares / max(weights - 6.0, 1.0), s.graph.lidar_noise_floor**2)
-        return matrix / (variance * s.graph.lidar_inflation)
+            return np.zeros((6, 6)), np.zeros(6)
+        scale = max(squares / max(weights - 6.0, 1.0), s.graph.lidar_noise_floor**2) * s.graph.lidar_inflation
+        self._row_scale = scale
+        return matrix / scale, gradient / scale
 
     def _tilt_held(self) -> bool:
         return self._gyro is not None and self.inertial is not None and self.inertial.holds_tilt

@@ -105,7 +105,7 @@ def _weight(r, k):
 
 
 @njit(cache=True)
-def _step(src, foot, normal, group, centre, k, floor, lever):
+def _step(src, foot, normal, group, centre, k, floor, lever, prior, offset):
     """One robust Gauss-Newton step of the deskewed sweep as a rigid cloud, zeros when
     singular: the rotation and translation (about ``centre``) of its pose. A degree of
     freedom that no row may move stays put.
@@ -114,7 +114,11 @@ def _step(src, foot, normal, group, centre, k, floor, lever):
     test, Zhang, Kaess & Singh, ICRA 2016): the eigenvectors of the normal matrix, over
     the degrees of freedom the rows move, whose eigenvalue is below ``floor`` (a rotation
     counted at ``lever``: ``_degenerate``), along which the step is taken out so the pose
-    keeps its guess there; and each translation no row moves. ``floor`` 0: no test (zeros)."""
+    keeps its guess there; and each translation no row moves. ``floor`` 0: no test (zeros).
+
+    ``prior``: the information of a prior on the pose (6x6, as the rows' coordinates; zeros:
+    none) and ``offset`` the pose's difference from it, added to the normal equations; a
+    degree of freedom that neither the rows nor the prior move stays put."""
     hee, ge, _, _, rows = _normal_equations(src, foot, normal, group, centre, k)
     degenerate = np.zeros((6, 6))
     step = np.zeros(6)
@@ -128,7 +132,12 @@ def _step(src, foot, normal, group, centre, k, floor, lever):
         for c in range(a):
             hee[a, c] = hee[c, a]
     for a in range(6):
-        moved[a] = hee[a, a] != 0.0
+        moved[a] = hee[a, a] != 0.0 or prior[a, a] != 0.0
+    for a in range(6):
+        for c in range(6):
+            hee[a, c] += prior[a, c]
+            ge[a] += prior[a, c] * offset[c]
+    for a in range(6):
         if not moved[a]:
             hee[a, a] = 1.0
     if np.linalg.matrix_rank(hee) == 6:
@@ -170,16 +179,17 @@ def _degenerate(h, moved, floor, lever):
 
 @njit(cache=True)
 def information(src, foot, normal, group, centre, k):
-    """The rows' normal-equation matrix at the pose they were placed with: J^T W J over
-    (rotation about ``centre``, translation), world axes, each row weighted by Tukey's
-    kernel of width ``k`` (a degree of freedom no row may move gets nothing), and the
-    weighted residuals' sum of squares, the weights' sum and the rows counted — the
-    registration's information up to the residuals' variance (``loam``'s fused mode)."""
-    hee, _, squares, weights, rows = _normal_equations(src, foot, normal, group, centre, k)
+    """The rows' normal-equation matrix and gradient at the pose they were placed with:
+    J^T W J and J^T W r over (rotation about ``centre``, translation), world axes, each row
+    weighted by Tukey's kernel of width ``k`` (a degree of freedom no row may move gets
+    nothing), and the weighted residuals' sum of squares, the weights' sum and the rows
+    counted — the registration's cost, linearised, up to the residuals' variance (``loam``'s
+    fused mode)."""
+    hee, ge, squares, weights, rows = _normal_equations(src, foot, normal, group, centre, k)
     for a in range(6):
         for c in range(a):
             hee[a, c] = hee[c, a]
-    return hee, squares, weights, rows
+    return hee, ge, squares, weights, rows
 
 
 @njit(cache=True, inline="always")
@@ -242,12 +252,27 @@ def solve_pairs(src, foot, normal, group, begin, end, k, steps, converged, floor
     re-expressed about the centre with each step, as the poses were when the estimator's
     figures were published (to the last bit). Returns both poses and the last step's
     degenerate projector (``_step``: ``floor`` and ``lever``)."""
+    return solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, floor, lever,
+                                  np.zeros((6, 6)), end)
+
+
+@njit(cache=True)
+def solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, floor, lever, prior, mean):
+    """``solve_pairs`` with a prior on the end pose: ``mean`` (4x4) with information ``prior``
+    (6x6 over rotation about the sensor and translation, world axes) — the maximum a
+    posteriori registration of an iterated filter (FAST-LIO: Xu & Zhang, RA-L 2021), where
+    a direction no row pins keeps the prediction's word instead of running off."""
     points = src.copy()
     centre = end[:3, 3].copy()
     degenerate = np.zeros((6, 6))
     held, still = np.eye(3), np.zeros(3)
+    offset = np.zeros(6)
     for _ in range(steps):
-        d, degenerate = _step(points, foot, normal, group, centre, k, floor, lever)
+        turn = np.ascontiguousarray(end[:3, :3]) @ np.ascontiguousarray(mean[:3, :3]).T  # small: its skew part
+        offset[0], offset[1], offset[2] = 0.5 * (turn[2, 1] - turn[1, 2]), 0.5 * (turn[0, 2] - turn[2, 0]), \
+            0.5 * (turn[1, 0] - turn[0, 1])
+        offset[3], offset[4], offset[5] = end[0, 3] - mean[0, 3], end[1, 3] - mean[1, 3], end[2, 3] - mean[2, 3]
+        d, degenerate = _step(points, foot, normal, group, centre, k, floor, lever, prior, offset)
         for i in range(len(points)):
             _move(points[i], centre, d[0], d[1], d[2], d[3], d[4], d[5])
         begin = _about(held, still, centre, begin)

@@ -356,3 +356,67 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     climbing = gtsam.Values(values)
     climbing.update(V(1), lidar_in_road + np.array([0.0, 0.0, 0.2]))
     assert abs(factor.unwhitenedError(climbing)[2] / sigmas[2]) > 2.0
+
+
+def test_a_prior_holds_the_direction_no_row_pins_and_leaves_the_rest_to_the_rows():
+    """The corridor without its one row facing x: nothing pins x. With a prior on the
+    translation (its mean 0.3 m along x; 1e4 /m^2 along x, 1 /m^2 across — against hundreds
+    of rows) x goes to the prior's mean and y and z where the walls and the ground put them; a
+    zero prior is ``solve_pairs`` to the last bit."""
+    from ladfn_sumo.odometry.registration import solve_pairs, solve_pairs_with_prior
+
+    shift = np.array([0.2, 0.1, 0.05])
+    src, foot, normal, group = (a[:-1] for a in _corridor_rows(shift))
+    mean = np.eye(4)
+    mean[:3, 3] = (0.3, 0.0, 0.0)
+    prior = np.zeros((6, 6))
+    prior[3:, 3:] = np.diag([1e4, 1.0, 1.0])
+    args = (src, foot, normal, group, np.eye(4), np.eye(4), 1.0, 20, 1e-10, 0.0, 20.0)
+    _, end, _ = solve_pairs_with_prior(*args, prior, mean)
+    assert end[0, 3] == pytest.approx(0.3, abs=1e-6)
+    np.testing.assert_allclose(end[1:3, 3], -shift[1:], atol=2e-3)
+    _, plain, _ = solve_pairs(*args)
+    _, zero, _ = solve_pairs_with_prior(*args, np.zeros((6, 6)), mean)
+    assert np.array_equal(plain, zero)
+    assert plain[0, 3] == 0.0  # without a prior x keeps its guess: nothing moves it
+
+
+def test_the_graphs_factor_of_the_rows_is_their_cost_linearised_wherever_it_was_solved():
+    """The rows' factor (``fusion.rows_factor``) built at two different poses from the same
+    quadratic cost (the information pinning y and yaw only, the gradient what the cost has
+    there) gives the same error about them (to first order: GTSAM's tangent couples a turn
+    with the translation): its mean is the rows' own, not the pose it was handed; and beside
+    a prior it moves only the directions the rows pin."""
+    import gtsam
+    from gtsam.symbol_shorthand import X
+
+    from ladfn_sumo.odometry.fusion import rows_factor
+
+    information = np.zeros((6, 6))
+    information[2, 2], information[4, 4] = 400.0, 2500.0  # yaw, y
+    minimum = np.r_[0.0, 0.0, 0.01, 0.0, -0.2, 0.0]  # where the rows put the pose: yaw 0.01, y -0.2
+
+    def at(x: float, y: float, yaw: float):
+        pose = gtsam.Pose3(gtsam.Rot3.Rz(yaw), np.array([x, y, 0.0]))
+        offset = np.r_[0.0, 0.0, yaw, x, y, 0.0] - minimum
+        return pose, information @ offset  # small angles: the tangent about the sensor, world axes
+
+    factors = [rows_factor(X(0), at(*where)[0].matrix(), information, at(*where)[1])
+               for where in ((0.0, 0.0, 0.0), (0.05, -0.18, 0.008))]
+    for probe in ((0.02, -0.19, 0.009), (-0.03, -0.22, 0.012), (0.0, -0.2, 0.01)):
+        values = gtsam.Values()
+        values.insert(X(0), at(*probe)[0])
+        errors = [f.error(values) for f in factors]
+        assert errors[0] == pytest.approx(errors[1], rel=0.03, abs=1e-3)  # of 50 at the one
+        assert errors[0] == pytest.approx(0.5 * at(*probe)[1] @ np.linalg.pinv(information) @ at(*probe)[1],
+                                          rel=0.03, abs=1e-3)  # the cost itself
+    graph = gtsam.NonlinearFactorGraph()
+    graph.add(factors[1])
+    graph.add(gtsam.PriorFactorPose3(X(0), gtsam.Pose3(gtsam.Rot3(), np.array([3.0, 0.0, 0.0])),
+                                     gtsam.noiseModel.Isotropic.Sigma(6, 1.0)))
+    start = gtsam.Values()
+    start.insert(X(0), gtsam.Pose3())
+    solved = gtsam.LevenbergMarquardtOptimizer(graph, start).optimize().atPose3(X(0))
+    assert solved.x() == pytest.approx(3.0, abs=1e-3)  # along x the prior's word: no row pins it
+    assert solved.y() == pytest.approx(-0.2 * 2500.0 / 2501.0, abs=1e-3)  # y: the rows' (2500 against 1)
+    assert solved.rotation().yaw() == pytest.approx(0.01 * 400.0 / 401.0, abs=1e-4)
