@@ -27,8 +27,8 @@ from ladfn_sumo.sensor.lidar import LidarConfig, Scan
 from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeeds
 from ladfn_sumo.simulation.scenario import load_scenario
 from ladfn_sumo.simulation.scripted import ScriptedEgo
-from ladfn_sumo.world.world import CastingConfig
 from ladfn_sumo.world.static import WorldConfig
+from ladfn_sumo.world.world import CastingConfig
 
 
 @dataclass(frozen=True)
