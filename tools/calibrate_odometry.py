@@ -27,7 +27,7 @@ constant speed, along a fixed lateral line for 150 m of ``scenarios/calibration`
   (k)          bare with a bend: 50 m straight, then 90 deg to the left at 60 m radius
                (7.6 deg/s, 1.1 m/s^2 at 8 m/s), lane centre
   (l)          the rich stretch starting among eight parked vans (four each side, nose to
-               tail, from 3 m behind the ego's front to 21 m ahead), filtered (+F): the
+               tail, from 9 m behind the ego's front to 21 m ahead), filtered (+F): the
                start among filtered vans of scene 3 + F and family0's g007 + F
 
 Each stretch and seed is driven once; its sweeps are kept and registered by every
@@ -151,7 +151,8 @@ def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     from ladfn_sumo.world.world import CastingConfig
 
     stretch, seed, named, ramp, threads, ride, lidar, drop = job
-    scene, lateral, filtered, shifts, *bare = STRETCHES[stretch]
+    scene, lateral, filtered, shifts, *rest = STRETCHES[stretch]
+    bare = bool(rest and rest[0])
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
                                  filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
                                  shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride),

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The ego starting among parked vans: four in the right lane and four in the left, nose
-     to tail (2.2 m apart), from 3 m behind the ego's front to 21 m ahead of it; they never
+     to tail (2.2 m apart), from 9 m behind the ego's front to 21 m ahead of it; they never
      move. Driven with +F (tools/calibrate_odometry.py (l)): their points are filtered out,
      so the start sees the road ahead and behind and what shows between and over the vans. -->
 <routes>
