@@ -57,6 +57,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import yaml
@@ -67,23 +68,32 @@ from ladfn_sumo.errors import check_numbers, fail
 from ladfn_sumo.odometry.names import ESTIMATORS
 from ladfn_sumo.world.labels import Label
 
-STRETCHES = {  # name -> (scenario, lateral [m], filtered, lane changes (ScriptedEgo.shifts)[, bare: no dressing])
-    "(a) rich, lane centre": ("rich", 0.0, False, ()),
-    "(b) rich, hugging the feature side": ("rich", 3.5, False, ()),
-    "(c) poor: ground, sparse trees": ("poor", 0.0, False, ()),
-    "(d) rich + two vans within 10 m, unfiltered": ("traffic_rich", 0.0, False, ()),
-    "(e) rich + two vans within 10 m, filtered (+F)": ("traffic_rich", 0.0, True, ()),
-    "(d') poor + two vans within 10 m, unfiltered": ("traffic_poor", 0.0, False, ()),
-    "(e') poor + two vans within 10 m, filtered (+F)": ("traffic_poor", 0.0, True, ()),
-    "(a*) rich, facades 8 m closer, lane centre": ("rich_near", 0.0, False, ()),
-    "(b*) the same, hugging the feature side": ("rich_near", 3.5, False, ()),
-    "(h) far: facades 23-25 m, nothing nearer, lane centre": ("far", 0.0, False, ()),
-    "(i) the same, hugging the feature side": ("far", 3.5, False, ()),
-    "(f) rich, a lane change over 30 m": ("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
-    "(g) rich, a lane change over 15 m": ("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
-    "(j) bare: road, curbs and ground only, lane centre": ("bare", 0.0, False, (), True),
-    "(k) bare, a 90 deg bend of 60 m radius": ("bare_bend", 0.0, False, (), True),
-    "(l) rich, starting among eight parked vans, filtered (+F)": ("parked_rich", 0.0, True, ()),
+
+class Stretch(NamedTuple):
+    scene: str  # scenarios/calibration/<scene>.sumocfg
+    lateral: float  # [m] the line driven, left positive
+    filtered: bool  # vehicle points out (+F)
+    shifts: tuple[tuple[float, float, float], ...] = ()  # lane changes (ScriptedEgo.shifts)
+    bare: bool = False  # the world without its procedural dressing
+
+
+STRETCHES = {
+    "(a) rich, lane centre": Stretch("rich", 0.0, False),
+    "(b) rich, hugging the feature side": Stretch("rich", 3.5, False),
+    "(c) poor: ground, sparse trees": Stretch("poor", 0.0, False),
+    "(d) rich + two vans within 10 m, unfiltered": Stretch("traffic_rich", 0.0, False),
+    "(e) rich + two vans within 10 m, filtered (+F)": Stretch("traffic_rich", 0.0, True),
+    "(d') poor + two vans within 10 m, unfiltered": Stretch("traffic_poor", 0.0, False),
+    "(e') poor + two vans within 10 m, filtered (+F)": Stretch("traffic_poor", 0.0, True),
+    "(a*) rich, facades 8 m closer, lane centre": Stretch("rich_near", 0.0, False),
+    "(b*) the same, hugging the feature side": Stretch("rich_near", 3.5, False),
+    "(h) far: facades 23-25 m, nothing nearer, lane centre": Stretch("far", 0.0, False),
+    "(i) the same, hugging the feature side": Stretch("far", 3.5, False),
+    "(f) rich, a lane change over 30 m": Stretch("rich", 0.0, False, ((40.0, 3.5, 30.0),)),
+    "(g) rich, a lane change over 15 m": Stretch("rich", 0.0, False, ((40.0, 3.5, 15.0),)),
+    "(j) bare: road, curbs and ground only, lane centre": Stretch("bare", 0.0, False, (), bare=True),
+    "(k) bare, a 90 deg bend of 60 m radius": Stretch("bare_bend", 0.0, False, (), bare=True),
+    "(l) rich, starting among eight parked vans, filtered (+F)": Stretch("parked_rich", 0.0, True),
 }
 CODES = {name[1:name.index(")")]: name for name in STRETCHES}  # "a" -> "(a) rich, lane centre"
 COLUMNS = ("drift_pct", "z_pct", "ramp_error_m")
@@ -151,8 +161,7 @@ def one_drive(job: tuple) -> list[tuple[str, str, int, dict, np.ndarray]]:
     from ladfn_sumo.world.world import CastingConfig
 
     stretch, seed, named, ramp, threads, ride, lidar, drop = job
-    scene, lateral, filtered, shifts, *rest = STRETCHES[stretch]
-    bare = bool(rest and rest[0])
+    scene, lateral, filtered, shifts, bare = STRETCHES[stretch]
     recording = record_open_loop(ROOT / "scenarios" / "calibration" / f"{scene}.sumocfg", lateral=lateral,
                                  filter_vehicles=filtered, seed=seed, ramp=ramp, casting=CastingConfig(threads=threads),
                                  shifts=shifts, body=BodyConfig(enabled=ride), imu=ImuConfig(enabled=ride),

@@ -32,6 +32,7 @@ zero.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 
@@ -97,6 +98,19 @@ BIAS_TIME = 100.0  # [s] a bias walk's time to reach its instability (sensor/imu
 # consecutive biases that iSAM2's factorisation cannot take beside the other factors (indeterminate system)
 WALK_FLOOR = (1e-5, 1e-4)
 NO_WORD = 1e-6  # information [1/m^2, 1/rad^2] a registration gives a direction no row pins: none, numerically
+
+
+def _timed(method):
+    """A ``Fusion`` method whose time counts to the graph's (``seconds``: bench_loop's stage)."""
+    @functools.wraps(method)
+    def timed(self, *args, **kwargs):
+        clock = time.perf_counter()
+        try:
+            return method(self, *args, **kwargs)
+        finally:
+            self.seconds += time.perf_counter() - clock
+
+    return timed
 
 
 class Fusion:
@@ -173,15 +187,9 @@ class Fusion:
         params.setBodyPSensor(gtsam.Pose3(self.extrinsic))  # the IMU in the LIDAR frame: the state is the LIDAR's
         return params
 
+    @_timed
     def predict(self, imu: ImuSamples) -> np.ndarray:
         """The next sweep's end pose (4x4) as the last state moved by this sweep's samples."""
-        clock = time.perf_counter()
-        try:
-            return self._predict(imu)
-        finally:
-            self.seconds += time.perf_counter() - clock
-
-    def _predict(self, imu: ImuSamples) -> np.ndarray:
         self.pim = gtsam.PreintegratedCombinedMeasurements(self.params, self.bias)
         clock = self.clock
         for t, accel, gyro in zip(imu.time, imu.accel, imu.gyro):
@@ -193,12 +201,12 @@ class Fusion:
         self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)
         return self.predicted.pose().matrix()
 
+    @_timed
     def prediction_covariance(self) -> np.ndarray:
         """6x6 covariance of the predicted pose about the last state's (a rotation and a
         translation, odometry frame's axes, about the sensor): the preintegrated samples' own
         and the last velocity's over the interval — what the registration may take as its
         prior, the map being placed with the last states."""
-        clock = time.perf_counter()
         rotation = self.pose.rotation().matrix()
         own = np.asarray(self.pim.preintMeasCov())  # [rotation, position, velocity, biases], the last state's axes
         interval = float(self.pim.deltaTij())
@@ -206,23 +214,15 @@ class Fusion:
         out = np.zeros((6, 6))
         out[:3, :3] = rotation @ own[:3, :3] @ rotation.T
         out[3:, 3:] = rotation @ own[3:6, 3:6] @ rotation.T + interval**2 * velocity
-        self.seconds += time.perf_counter() - clock
         return out
 
+    @_timed
     def update(self, registered: np.ndarray | None, information: np.ndarray | None, gradient: np.ndarray | None,
                wheels: WheelSpeeds | None) -> np.ndarray:
         """The fused end pose (4x4) of the sweep just predicted, with its registration's pose
         and the rows' cost there linearised: information (6x6) and gradient (6) over a rotation
         and a translation of the pose in the odometry frame's axes, about the sensor
         (``registration.information`` scaled) — None: the sweep was not registered."""
-        clock = time.perf_counter()
-        try:
-            return self._update(registered, information, gradient, wheels)
-        finally:
-            self.seconds += time.perf_counter() - clock
-
-    def _update(self, registered: np.ndarray | None, information: np.ndarray | None, gradient: np.ndarray | None,
-                wheels: WheelSpeeds | None) -> np.ndarray:
         k = self.k = self.k + 1
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
@@ -236,14 +236,12 @@ class Fusion:
         self._solve(graph, values)
         return self.pose.matrix()
 
+    @_timed
     def covariance(self) -> np.ndarray:
         """6x6 marginal covariance of the last pose: a rotation and a translation in the
-        odometry frame's axes, about the sensor (the graph's time)."""
-        clock = time.perf_counter()
+        odometry frame's axes, about the sensor."""
         turn = np.kron(np.eye(2), self.pose.rotation().matrix())
-        out = turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
-        self.seconds += time.perf_counter() - clock
-        return out
+        return turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
 
     def increment_covariance(self) -> np.ndarray:
         """6x6 covariance of the last sweep's motion, X(k-1)^-1 X(k) (a rotation and a

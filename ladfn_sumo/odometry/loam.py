@@ -205,12 +205,15 @@ class LoamOdometry:
             guess = self._guess  # the graph's prediction: the last state moved by the preintegrated IMU
         elif self._tilt_held():
             guess = self.inertial.with_tilt(guess)  # roll and pitch: the IMU's attitude
+        # the graph's prediction as the registration's prior (its information over the motion since the last
+        # state); none without the graph
+        prior = self._prior() if self._guess is not None and s.graph.prior else np.zeros((6, 6))
         wide = [s.kernel_start / 2**i for i in range(8) if s.kernel_start / 2**i > s.kernel] + [s.kernel]
-        begin, end, inliers, degenerate = self._align_from(clouds, previous, guess,
+        begin, end, inliers, degenerate = self._align_from(clouds, previous, guess, prior,
                                                            wide if self.sweeps < 3 else [s.kernel])
         if inliers < s.retry_inliers and self.sweeps >= 3:
             self.counts["retries"] += 1
-            begin, end, _, degenerate = self._align_from(clouds, previous, guess, wide)
+            begin, end, _, degenerate = self._align_from(clouds, previous, guess, prior, wide)
         if degenerate.any():
             self.counts["degenerate"] += 1
             end = self._held(end, guess[:3, :3], self._predicted(previous, guess), degenerate)
@@ -258,16 +261,14 @@ class LoamOdometry:
         else:
             self.velocity = np.zeros(3)
 
-    def _align_from(self, clouds, previous, guess, kernels):
-        """Align from ``guess`` with each kernel in turn; the fraction of rows within the
-        last kernel at the last pairing comes with the poses."""
+    def _align_from(self, clouds, previous, guess, prior, kernels):
+        """Align from ``guess`` with each kernel in turn, ``prior`` the information of a prior
+        at the guess (``solve_pairs_with_prior``); the fraction of rows within the last kernel
+        at the last pairing comes with the poses."""
         s = self.settings
         begin, end, inliers, degenerate = previous, guess, 1.0, np.zeros((6, 6))
         group = self._groups()
         floor = s.degenerate_floor if self._guess is None else 0.0  # the graph weighs each direction instead
-        # the graph's prediction as the registration's prior (its information over the motion since the last
-        # state); none without the graph
-        prior = self._prior() if self._guess is not None and s.graph.prior else np.zeros((6, 6))
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
             motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's

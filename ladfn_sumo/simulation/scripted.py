@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -51,9 +52,14 @@ class ScriptedEgo:
         """The centre line's yaw [rad] at s, linear in s between its segments' middles: a bend
         drawn as a polyline turns the car at the bend's rate, not by a segment's angle at each
         vertex (a straight line's yaw is its own)."""
+        middles, yaw = self._segments
+        return float(np.interp(s, middles, yaw))
+
+    @cached_property
+    def _segments(self) -> tuple[np.ndarray, np.ndarray]:
+        """The centre line's segments: their middles' arc length [m] and yaw [rad, unwrapped]."""
         line = self.frame.line
-        yaw = np.unwrap(np.arctan2(line.seg_dir[:, 1], line.seg_dir[:, 0]))
-        return float(np.interp(s, line.s[:-1] + 0.5 * line.seg_len, yaw))
+        return line.s[:-1] + 0.5 * line.seg_len, np.unwrap(np.arctan2(line.seg_dir[:, 1], line.seg_dir[:, 0]))
 
     def offset(self, driven: float) -> tuple[float, float]:
         """Y [m] and dY/ds after ``driven`` metres (the lane changes' raised cosines)."""
