@@ -40,6 +40,7 @@ import gtsam
 import numpy as np
 from gtsam.symbol_shorthand import B, S, V, X
 from pydantic import BaseModel, ConfigDict, Field
+from scipy.linalg import expm
 
 from ladfn_sumo.sensor.imu import ImuSamples
 from ladfn_sumo.sensor.wheels import WheelSpeeds
@@ -75,6 +76,10 @@ class GraphSettings(BaseModel):
     # passenger cars, Gillespie ch. 3): the LIDAR's axes then tilt off the road's by that, and its velocity in
     # them has an upward part; the vertical noise grows by it
     pitch_gradient: float = Field(1.5, ge=0.0)
+    # the body's pitch mode, which lags and overshoots a change of acceleration: natural frequency 1-1.5 Hz,
+    # damping ratio 0.2-0.4 (Gillespie ch. 5; Milliken ch. 18)
+    pitch_frequency: float = Field(1.3, gt=0.0)  # [Hz]
+    pitch_damping: float = Field(0.3, gt=0.0)
     # a braked wheel turns slower than it rolls by the deceleration over its tyre's slip stiffness (about 15 wheel
     # loads per unit slip, Pacejka ch. 1): the forward noise grows by that share of the speed
     slip_stiffness: float = Field(15.0, gt=0.0)
@@ -97,6 +102,8 @@ BIAS_TIME = 100.0  # [s] a bias walk's time to reach its instability (sensor/imu
 # [rad/s/sqrt(s), m/s^2/sqrt(s)] the least bias walk the graph takes: a stiffer one is a near-equality between
 # consecutive biases that iSAM2's factorisation cannot take beside the other factors (indeterminate system)
 WALK_FLOOR = (1e-5, 1e-4)
+# [m/s] the forward sigma of a reading of 0 while the car moves (no two edges yet at a start): the wheels say nothing
+NO_WHEEL_WORD = 1.0
 NO_WORD = 1e-6  # information [1/m^2, 1/rad^2] a registration gives a direction no row pins: none, numerically
 
 
@@ -131,6 +138,9 @@ class Fusion:
         self.clock = 0.0  # [s] the last state's time
         self.rate = np.zeros(3)  # [rad/s] the LIDAR's angular velocity at the last sample, its axes (bias taken out)
         self.extrinsic = np.eye(4)
+        self.resting = False  # the last sample's standstill flag (the car's: its wheels stopped)
+        self.body_pitch = (0.0, 0.0)  # [rad, rad/s] the body's pitch mode at pitch_clock (the wheels' model of it)
+        self.pitch_clock: float | None = None
         self.seconds = 0.0  # [s] spent in the graph over the run (preintegration, iSAM2): bench_loop's stage
 
     @property
@@ -156,6 +166,7 @@ class Fusion:
         self.params = self._parameters(-up)
         self.bias = gtsam.imuBias.ConstantBias(np.zeros(3), gyro_bias)
         self.clock = float(imu.time[-1])
+        self.resting = bool(imu.rest[-1])
         self.k = 0
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Isotropic.Sigma(6, 1e-4)))
@@ -198,6 +209,7 @@ class Fusion:
                 clock = float(t)
         self.clock = clock
         self._rate(imu)
+        self.resting = bool(imu.rest[-1]) if len(imu.rest) else False
         self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)
         return self.predicted.pose().matrix()
 
@@ -266,24 +278,44 @@ class Fusion:
         last = imu.gyro[-min(len(imu.gyro), 4):].mean(axis=0) - self.bias.gyroscope()
         self.rate = self.extrinsic[:3, :3] @ last
 
+    def _pitch(self, accel: float) -> float:
+        """[rad] the body's pitch on its springs at the state's instant, nose up: its pitch mode
+        (a damped oscillator, ``pitch_frequency`` and ``pitch_damping``) driven since the last
+        state towards the gradient's angle at the wheels' acceleration ``accel`` [m/s^2]."""
+        s = self.settings
+        omega = 2.0 * math.pi * s.pitch_frequency
+        target = math.radians(s.pitch_gradient) * accel / GRAVITY
+        span = max(self.clock - self.pitch_clock, 0.0) if self.pitch_clock is not None else 0.0
+        mode = np.array([[0.0, 1.0], [-omega**2, -2.0 * s.pitch_damping * omega]])  # (angle, rate)' = mode (.)
+        # the acceleration held since the last state: the mode's exact response about the angle it settles at
+        angle, rate = np.array([target, 0.0]) + expm(mode * span) @ (np.asarray(self.body_pitch) - (target, 0.0))
+        self.body_pitch, self.pitch_clock = (float(angle), float(rate)), self.clock
+        return float(angle)
+
     def _wheel_factor(self, k: int, wheels: WheelSpeeds) -> gtsam.CustomFactor:
         """The car's velocity in the LIDAR's axes at state ``k``: at the rear axle forward the
         wheels' mean speed of the last report over the wheels' scale and across zero; above the
         pitch centre up as the body's squat or dive under the wheels' acceleration tilts it."""
         s = self.settings
-        speed = float(np.mean(wheels.speed[-1]))
+        reading = float(np.mean(wheels.speed[-1]))
         span = float(wheels.time[-1] - wheels.time[0])
         accel = float(np.mean(wheels.speed[-1] - wheels.speed[0])) / span if span > 0.0 else 0.0
-        if speed > 0.0 and len(wheels.time) > 1:  # a report is the edges' mean over its period: half a period old
-            period = float(wheels.time[-1] - wheels.time[-2])
-            speed = max(speed + accel * (self.clock - float(wheels.time[-1]) + 0.5 * period), 0.0)
-        slip = speed * max(-accel, 0.0) / (s.slip_stiffness * GRAVITY)
-        forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor, slip) if speed > 0.0 else \
-            s.wheel_stopped_noise
-        # the body pitched nose up by the gradient under an acceleration (down under braking): the road's forward
-        # velocity has a part along the LIDAR's tilted up axis, expected -speed x pitch, as uncertain again (the
-        # body's response lags and overshoots the acceleration)
-        squat = speed * math.radians(s.pitch_gradient) * accel / GRAVITY
+        speed, forward = 0.0, s.wheel_stopped_noise if self.resting else NO_WHEEL_WORD
+        if reading > 0.0:
+            # a report is the speed over its edges' interval: the window's (its middle half a report's period
+            # before it) or, fewer than two edges in a window (below about 4 m/s), the last edge's period, whose
+            # middle is about that period before it (the last edge anywhere in the period before the report)
+            period = float(wheels.time[-1] - wheels.time[-2]) if len(wheels.time) > 1 else 0.0
+            edge = 2.0 * math.pi * wheels.radius / wheels.teeth / reading  # [s] between two edges at this speed
+            age = self.clock - float(wheels.time[-1]) + max(0.5 * period, edge)
+            spread = min(edge, period or edge) / math.sqrt(12.0)  # [s] the last edge's phase, uniform
+            speed = max(reading + accel * age, 0.0)
+            slip = speed * max(-accel, 0.0) / (s.slip_stiffness * GRAVITY)
+            forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor, slip, accel * spread)
+        # the body pitched nose up under an acceleration (down under braking), towards the gradient's angle as its
+        # pitch mode responds: the road's forward velocity has a part along the LIDAR's tilted up axis, expected
+        # -speed x pitch, as uncertain again (the car's own figures are a model's)
+        squat = speed * self._pitch(accel)
         vertical = math.hypot(s.vertical_noise, squat)
         bend = speed * abs(float(self.rate[2])) / GRAVITY  # [g] the lateral acceleration (speed x yaw rate)
         lateral = math.hypot(s.lateral_noise, speed * math.radians(s.rear_slip_gradient) * bend)

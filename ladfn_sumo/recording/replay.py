@@ -39,7 +39,8 @@ def wheels_by_sweep(folder: Path, times: np.ndarray, geometry: dict | None) -> l
     rows = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     owner = np.searchsorted(times + SLACK, rows[:, 0], side="left")
     axle = tuple(float(v) for v in geometry["axle_m"])
-    return [WheelSpeeds(r[:, 0], r[:, 1:3], float(geometry["track_m"]), float(geometry["radius_m"]), axle)
+    teeth = int(geometry.get("teeth", WheelSpeeds.teeth))  # recordings before it was written: the sensor's default
+    return [WheelSpeeds(r[:, 0], r[:, 1:3], float(geometry["track_m"]), float(geometry["radius_m"]), axle, teeth)
             for r in (rows[owner == k] for k in range(len(times)))]
 
 

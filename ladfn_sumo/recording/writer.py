@@ -146,7 +146,8 @@ class Recording:
             w = tick.wheels
             self.wheels.append(np.column_stack([w.time, w.speed]))
             self.wheel_geometry = self.wheel_geometry or {"radius_m": w.radius, "track_m": w.track,
-                                                          "axle_m": list(w.axle), "wheels": ["rear_left", "rear_right"]}
+                                                          "axle_m": list(w.axle), "teeth": w.teeth,
+                                                          "wheels": ["rear_left", "rear_right"]}
             self.bag.wheels(w)
         if self.view is not None:
             along = np.linspace(0.0, path.length, min(600, int(path.length / 2.0) + 2)) if path is not None else None

@@ -72,6 +72,7 @@ class WheelSpeeds:
     track: float  # [m] between the two wheels (known to the estimator)
     radius: float  # [m] the nominal rolling radius the speeds were computed with (a wheel's rate: speed / radius)
     axle: tuple[float, float, float] = (0.0, 0.0, 0.0)  # [m] the rear axle's centre on the ground, LIDAR frame (known)
+    teeth: int = 48  # the tone ring's (known: a reading's age at low speed is an edge's period)
 
 
 class WheelSpeedSensor:
@@ -131,7 +132,7 @@ class WheelSpeedSensor:
         keep = end - 1.0 / c.rate  # a window before the next report, and at least the last two edges
         self.history = [h[min(np.searchsorted(h, keep), max(len(h) - 2, 0)):] for h in self.history]
         self.clock = end
-        return WheelSpeeds(report_times, speed, c.track, c.radius, self.axle)
+        return WheelSpeeds(report_times, speed, c.track, c.radius, self.axle, c.teeth)
 
     def _edges(self, angle: np.ndarray, times: np.ndarray, wheel: int) -> np.ndarray:
         """The times [s] the wheel's edges pass the sensor while its angle goes through ``angle``,

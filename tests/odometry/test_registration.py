@@ -319,11 +319,11 @@ def test_the_wheel_factors_jacobians_are_its_errors_derivatives():
 
 
 def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_says():
-    """A car braking at 3 m/s^2 on a level road, its body pitched nose down by the graph's own
-    pitch gradient and turning at 0.2 rad/s: the LIDAR's velocity that makes the rear axle roll
-    along the road at the wheels' speed (no slide) and the pitch centre keep its height is the
-    factor's zero, and a LIDAR climbing at 0.2 m/s more (three times the dive's own part) is
-    more than 2 sigma off."""
+    """A car braking at 3 m/s^2 on a level road for 3 s, its body pitched nose down by the
+    graph's own pitch gradient (its pitch mode settled) and turning at 0.2 rad/s: the LIDAR's
+    velocity that makes the rear axle roll along the road at the wheels' speed (no slide) and
+    the pitch centre keep its height is the factor's zero, and a LIDAR climbing at 0.2 m/s
+    more (three times the dive's own part) is more than 2 sigma off."""
     import math
 
     import gtsam
@@ -338,11 +338,12 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     dive = math.radians(settings.pitch_gradient) * accel / GRAVITY  # nose up > 0: here < 0
     fusion = Fusion(settings)
     fusion.rate = np.array([0.0, 0.0, rate])  # the LIDAR's axes ~ the car's: a yaw rate
-    fusion.clock = 0.1  # the state's instant: the last report's
-    last = speed - accel * 0.05  # a report is its period's mean: the speed half a period before
-    reports = WheelSpeeds(np.array([0.0, 0.1]), np.array([[last + 0.3, last + 0.3], [last, last]]), 1.6, 0.31,
-                          (-1.35, 0.0, -1.8))
-    factor = fusion._wheel_factor(1, reports)
+    for tick in range(30, -1, -1):  # 3 s of braking, the body's pitch mode settled at its end
+        fusion.clock = 3.1 - 0.1 * tick  # the state's instant: the last report's
+        last = speed - accel * (0.05 + 0.1 * tick)  # a report is its period's mean: the speed half a period before
+        reports = WheelSpeeds(np.array([fusion.clock - 0.1, fusion.clock]),
+                              np.array([[last + 0.3, last + 0.3], [last, last]]), 1.6, 0.31, (-1.35, 0.0, -1.8))
+        factor = fusion._wheel_factor(1, reports)
     tilt = Rotation.from_euler("y", -dive).as_matrix()  # a nose-up pitch is a negative turn about y
     axle = np.array([-1.35, 0.0, -1.8])
     road = np.array([speed, 0.0, 0.0])  # the rear axle's velocity, road axes: along it
@@ -356,6 +357,67 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     climbing = gtsam.Values(values)
     climbing.update(V(1), lidar_in_road + np.array([0.0, 0.0, 0.2]))
     assert abs(factor.unwhitenedError(climbing)[2] / sigmas[2]) > 2.0
+
+
+def test_the_wheel_factors_body_pitch_follows_a_damped_pitch_mode_after_a_step_of_acceleration():
+    """The graph's model of the body's pitch (``Fusion._pitch``) after the acceleration steps
+    from 0 to 4 m/s^2: the analytic step response of a damped oscillator at the settings'
+    frequency and damping — the overshoot exp(-zeta pi / sqrt(1 - zeta^2)) at the damped
+    half-period, the gradient's angle once settled — to a hundredth of the angle."""
+    import math
+
+    from ladfn_sumo.odometry.fusion import GRAVITY, Fusion, GraphSettings
+
+    settings = GraphSettings()
+    fusion = Fusion(settings)
+    fusion.clock = 0.0
+    fusion._pitch(0.0)
+    omega, zeta = 2.0 * math.pi * settings.pitch_frequency, settings.pitch_damping
+    damped = omega * math.sqrt(1.0 - zeta**2)
+    final = math.radians(settings.pitch_gradient) * 4.0 / GRAVITY
+    for t in np.arange(0.1, 4.01, 0.1):
+        fusion.clock = float(t)
+        angle = fusion._pitch(4.0)
+        exact = final * (1.0 - math.exp(-zeta * omega * t) * (math.cos(damped * t)
+                                                              + zeta / math.sqrt(1.0 - zeta**2) * math.sin(damped * t)))
+        assert angle == pytest.approx(exact, abs=0.01 * final)
+    assert angle == pytest.approx(final, rel=0.01)
+
+
+def test_the_wheel_factor_reads_a_starting_car_at_its_speed_at_the_state_not_an_edge_behind():
+    """The ABS sensor (``WheelSpeedSensor``: its tone ring, its edges, its window) on a car
+    pulling away at 4 m/s^2: below about 4 m/s a report is the last edge's period, about that
+    period old, not half a report's. At each tick's end the true speed is the factor's zero
+    within its sigma and unbiased over the ramp (mean of the whitened errors under 0.3 sigma;
+    a reading taken half a report's period old is 3-4 sigma slow at 1.2-1.6 m/s); a reading of
+    0 while the car moves (no two edges yet) says nothing about the speed."""
+    import gtsam
+    from gtsam.symbol_shorthand import S, V, X
+
+    from ladfn_sumo.odometry.fusion import NO_WHEEL_WORD, Fusion, GraphSettings
+    from ladfn_sumo.sensor.body import PlanarMotion
+    from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeedSensor
+
+    sensor = WheelSpeedSensor(WheelConfig(radius_error=0.0, wheel_radius_error=0.0), np.random.default_rng(3))
+    fusion = Fusion(GraphSettings())
+    accel, dt, whitened, starting = 4.0, 0.1, [], []
+    for tick in range(20):
+        reports = sensor.sample(PlanarMotion.between(0.0, 0.0, accel * tick * dt, accel * (tick + 1) * dt, 0.0, dt))
+        fusion.clock = (tick + 1) * dt
+        factor = fusion._wheel_factor(1, reports)
+        values = gtsam.Values()
+        values.insert(X(1), gtsam.Pose3())
+        values.insert(V(1), np.array([accel * fusion.clock, 0.0, 0.0]))
+        values.insert(S(0), 1.0)
+        sigma = factor.noiseModel().sigmas()[0]
+        if reports.speed[-1].mean() > 0.0:
+            whitened.append(factor.unwhitenedError(values)[0] / sigma)
+        else:
+            starting.append(sigma)
+    whitened = np.array(whitened)
+    assert len(whitened) >= 17 and starting and all(s == NO_WHEEL_WORD for s in starting)
+    assert np.all(np.abs(whitened) < 3.0)
+    assert abs(whitened.mean()) < 0.3
 
 
 def test_a_prior_holds_the_direction_no_row_pins_and_leaves_the_rest_to_the_rows():
