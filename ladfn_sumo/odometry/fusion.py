@@ -171,7 +171,14 @@ class Fusion:
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Isotropic.Sigma(6, 1e-4)))
         graph.add(gtsam.PriorFactorVector(V(0), np.zeros(3), gtsam.noiseModel.Isotropic.Sigma(3, 1.0)))
-        bias_sigmas = np.r_[[s.accel_bias_prior * GRAVITY] * 3, [math.radians(s.gyro_bias_prior)] * 3]
+        # gravity is the standstill's mean specific force, the accelerometer's bias in it: relative to that
+        # reference the bias at the start is zero but for the mean's own noise (the datasheet's density over the
+        # standstill's length: a standing car does not vibrate) — left at the turn-on class, a start ramp's
+        # unmodelled scale-factor error reads as a bias, which a straight road then holds as a pitch that the map
+        # turns into height
+        standstill = float(rest.sum()) / max(len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9), 1e-9)
+        reference = s.accel_noise * GRAVITY / math.sqrt(max(standstill, 1e-3))
+        bias_sigmas = np.r_[[min(s.accel_bias_prior * GRAVITY, reference)] * 3, [math.radians(s.gyro_bias_prior)] * 3]
         graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
         graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
         values.insert(S(0), 1.0)

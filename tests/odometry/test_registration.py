@@ -420,6 +420,45 @@ def test_the_wheel_factor_reads_a_starting_car_at_its_speed_at_the_state_not_an_
     assert abs(whitened.mean()) < 0.3
 
 
+def test_a_start_ramps_accelerometer_scale_error_does_not_become_a_pitch_that_the_road_turns_into_height():
+    """The car's IMU (``sensor.imu``: its turn-on biases, noise, bias walk) with its forward
+    sensitivity 1 % high, and the ABS wheel speeds, on a level road: 2 s from rest to 8 m/s,
+    13 s at that speed, no LIDAR. Relative to the standstill's reference the accelerometer's
+    bias is zero at the start, so the ramp's error goes to the wheels' scale (the distance),
+    not to a bias a straight road holds as a pitch: the pose's pitch within 0.02 deg and its
+    height within 0.05 % of the distance (with the bias at the turn-on class, 0.05 deg and
+    0.11 %)."""
+    import math
+
+    from ladfn_sumo.odometry.fusion import Fusion, GraphSettings
+    from ladfn_sumo.sensor.body import BodyTrack, PlanarMotion
+    from ladfn_sumo.sensor.imu import Imu, ImuConfig, ImuSamples
+    from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeedSensor
+
+    imu = Imu(ImuConfig(), np.eye(4), np.random.default_rng(0))
+    imu.accel_scale = np.array([1.01, 1.0, 1.0])
+    preroll = imu.at_rest(1.0)
+    wheels = WheelSpeedSensor(WheelConfig(radius_error=0.0, wheel_radius_error=0.0), np.random.default_rng(1))
+    fusion = Fusion(GraphSettings())
+
+    def speed(t):
+        return min(4.0 * t, 8.0)
+
+    for tick in range(150):
+        motion = PlanarMotion.between(0.0, 0.0, speed(0.1 * tick), speed(0.1 * tick + 0.1), 0.0, 0.1)
+        samples = imu.sample(0.1 * tick, motion, BodyTrack.still(0.1 * np.arange(1, 21) / 20))
+        reports = wheels.sample(motion)
+        if tick == 0:
+            fusion.start(ImuSamples.join([preroll, samples]), reports)
+        else:
+            fusion.predict(samples)
+            pose = fusion.update(None, None, None, reports)
+    distance = pose[0, 3]
+    assert distance > 100.0
+    assert abs(math.degrees(math.asin(-pose[2, 0]))) < 0.02
+    assert abs(pose[2, 3]) < 0.0005 * distance
+
+
 def test_a_prior_holds_the_direction_no_row_pins_and_leaves_the_rest_to_the_rows():
     """The corridor without its one row facing x: nothing pins x. With a prior on the
     translation (its mean 0.3 m along x; 1e4 /m^2 along x, 1 /m^2 across — against hundreds
