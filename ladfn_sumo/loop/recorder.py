@@ -19,6 +19,7 @@ from ladfn_sumo.geometry import transform_points, voxel_keys, voxel_pick
 from ladfn_sumo.loop.judge import Verdict
 from ladfn_sumo.loop.stages import Command, Estimate, lap
 from ladfn_sumo.metrics import after_start, drift_metrics, drift_over_time, path_length
+from ladfn_sumo.odometry.names import ESTIMATORS
 from ladfn_sumo.simulation.network import RouteFrame
 from ladfn_sumo.world.labels import Label
 from ladfn_sumo.world.parts import Layout
@@ -206,9 +207,10 @@ def estimator_name(config: RunConfig) -> str:
     odometry = config.odometry
     if odometry.backend != "loam":
         return odometry.backend
-    if odometry.loam.imu == "off" or not config.imu.enabled:
-        return "loam-lidar"
-    return "loam" if odometry.loam.imu == "full" else "loam-gyro"
+    imu = "off" if not config.imu.enabled else odometry.loam.imu
+    named = [name for name, spec in ESTIMATORS.items()
+             if spec["backend"] == "loam" and spec.get("loam", {}).get("imu") == imu]
+    return named[0] if named else f"loam (imu: {imu})"
 
 
 def yaw_rates(poses: np.ndarray, times: np.ndarray) -> np.ndarray:

@@ -71,6 +71,19 @@ def test_a_judge_is_an_estimator_named_once_and_never_the_truth():
             load_config(None, {"odometry": {"judges": judges}})
 
 
+def test_a_runs_estimator_is_named_in_its_metrics_as_the_cli_named_it():
+    """metrics.json's ``odometry`` (results.csv's column, the summaries' rows) is the name the
+    run was asked for, for every estimator; loam without the car's IMU is the LIDAR-only one."""
+    from ladfn_sumo.config import load_config
+    from ladfn_sumo.loop.recorder import estimator_name
+    from ladfn_sumo.odometry.names import ESTIMATORS, estimator_settings
+
+    for name in ESTIMATORS:
+        assert estimator_name(load_config(None, {"odometry": estimator_settings(name)})) == name
+    assert estimator_name(load_config(None, {"odometry": estimator_settings("loam-fused"),
+                                             "imu": {"enabled": False}})) == "loam-lidar"
+
+
 def _row(scene, label, seed, drift, judged):
     method, filtered = sweep.METHODS[label]
     return {"scene": scene, "label": label, "method": method, "filter": filtered, "lidar_range_m": 45.0,
