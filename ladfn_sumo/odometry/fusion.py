@@ -176,9 +176,11 @@ class Fusion:
         # standstill's length: a standing car does not vibrate) — left at the turn-on class, a start ramp's
         # unmodelled scale-factor error reads as a bias, which a straight road then holds as a pitch that the map
         # turns into height
-        standstill = float(rest.sum()) / max(len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9), 1e-9)
-        reference = s.accel_noise * GRAVITY / math.sqrt(max(standstill, 1e-3))
-        bias_sigmas = np.r_[[min(s.accel_bias_prior * GRAVITY, reference)] * 3, [math.radians(s.gyro_bias_prior)] * 3]
+        accel_prior = s.accel_bias_prior * GRAVITY  # [m/s^2] the turn-on class
+        if imu.rest.any():  # without a standstill (a start at speed) the reference is a moving car's: the class
+            rate = len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9)  # [Hz] the samples'
+            accel_prior = min(accel_prior, s.accel_noise * GRAVITY / math.sqrt(float(imu.rest.sum()) / rate))
+        bias_sigmas = np.r_[[accel_prior] * 3, [math.radians(s.gyro_bias_prior)] * 3]
         graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
         graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
         values.insert(S(0), 1.0)
