@@ -306,18 +306,26 @@ class Fusion:
         wheels' mean speed of the last report over the wheels' scale and across zero; above the
         pitch centre up as the body's squat or dive under the wheels' acceleration tilts it."""
         s = self.settings
-        reading = float(np.mean(wheels.speed[-1]))
-        span = float(wheels.time[-1] - wheels.time[0])
-        accel = float(np.mean(wheels.speed[-1] - wheels.speed[0])) / span if span > 0.0 else 0.0
+        readings = wheels.speed.mean(axis=1)
+        reading = float(readings[-1])
+        moving = np.flatnonzero(readings > 0.0)  # a jump from 0 to the first reading is no acceleration
+        span = float(wheels.time[moving[-1]] - wheels.time[moving[0]]) if len(moving) > 1 else 0.0
+        accel = float(readings[moving[-1]] - readings[moving[0]]) / span if span > 0.0 else 0.0
         speed, forward = 0.0, s.wheel_stopped_noise if self.resting else NO_WHEEL_WORD
         if reading > 0.0:
-            # a report is the speed over its edges' interval: the window's (its middle half a report's period
-            # before it) or, fewer than two edges in a window (below about 4 m/s), the last edge's period, whose
-            # middle is about that period before it (the last edge anywhere in the period before the report)
+            # a report is the speed over its edges' interval: the window's, its middle half a report's period
+            # before it; or, fewer than two edges in a window (below about 4 m/s), the last two edges' period,
+            # whose middle is half that period before the last edge — reported again, the same, until the next
+            # edge: the last edge is about as many report periods old as the reading has repeated
             period = float(wheels.time[-1] - wheels.time[-2]) if len(wheels.time) > 1 else 0.0
             edge = 2.0 * math.pi * wheels.radius / wheels.teeth / reading  # [s] between two edges at this speed
-            age = self.clock - float(wheels.time[-1]) + max(0.5 * period, edge)
-            spread = min(edge, period or edge) / math.sqrt(12.0)  # [s] the last edge's phase, uniform
+            if period and edge > period:
+                changed = np.flatnonzero(readings != reading)
+                repeats = len(readings) - 1 - int(changed[-1]) if len(changed) else len(readings)  # this tick's
+                age, spread = (repeats - 0.5) * period + 0.5 * edge, period / math.sqrt(12.0)
+            else:
+                age, spread = 0.5 * period, edge / math.sqrt(12.0)
+            age += self.clock - float(wheels.time[-1])
             speed = max(reading + accel * age, 0.0)
             slip = speed * max(-accel, 0.0) / (s.slip_stiffness * GRAVITY)
             forward = math.hypot(s.wheel_speed_noise * speed, s.wheel_noise_floor, slip, accel * spread)

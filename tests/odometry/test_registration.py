@@ -230,9 +230,11 @@ def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
 def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool = False) -> tuple[float, float]:
     """Ground and nothing else — the OSM sample's empty stretches — at rest for half a second,
     then 2 m/s^2 straight ahead for 1.5 s, the IMU reading it exactly (and, with ``wheels``,
-    the rear wheels at 50 Hz, their speed 1 % high): the true and the estimated distance driven."""
+    the rear wheels' ABS sensors at 50 Hz, their speed 1 % high): the true and the estimated
+    distance driven."""
+    from ladfn_sumo.sensor.body import PlanarMotion
     from ladfn_sumo.sensor.imu import GRAVITY, ImuSamples
-    from ladfn_sumo.sensor.wheels import WheelSpeeds
+    from ladfn_sumo.sensor.wheels import WheelConfig, WheelSpeedSensor
 
     builder = SceneBuilder()
     builder.add(trimesh.creation.box(extents=(200.0, 200.0, 0.2), transform=_at(0, 0, -0.1)), Label.GROUND)
@@ -240,6 +242,8 @@ def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool
     odometry = LoamOdometry(LoamSettings(imu=imu, degenerate_floor=floor), lidar.config)
     dt, accel_x, pose, start = 0.1, 2.0, planar_pose(0.0, 0.0, 0.0, z=1.8), 0.5
     estimate = np.eye(4)
+    sensor = WheelSpeedSensor(WheelConfig(), np.random.default_rng(0), (-1.35, 0.0, -1.8))
+    sensor.radius = np.full(2, 0.31 / 1.01)  # every wheel's effective radius 1 % under the nominal: reads 1 % high
     for k in range(20):
         tau = dt * np.arange(1, 21) / 20
         time = k * dt + tau
@@ -248,9 +252,8 @@ def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool
         scan = lidar.scan(pose, end)
         accel = np.column_stack([np.where(time > start, accel_x, 0.0), np.zeros(20), np.full(20, GRAVITY)])
         samples = _with_preroll(ImuSamples(time, np.zeros((20, 3)), accel, time <= start, np.eye(4)), k == 0)
-        reports = k * dt + dt * np.arange(1, 6) / 5
-        speed = 1.01 * accel_x * np.maximum(reports - 0.01 - start, 0.0)  # a report: its 20 ms period's mean
-        read = WheelSpeeds(reports, np.c_[speed, speed], 1.6, 0.31, (-1.35, 0.0, -1.8)) if wheels else None
+        speeds = accel_x * np.maximum(np.array([k, k + 1]) * dt - start, 0.0)  # the start at a tick's edge
+        read = sensor.sample(PlanarMotion.between(0.0, 0.0, *speeds, 0.0, dt)) if wheels else None
         estimate = odometry.register(scan.points, scan.time, scan.ring, imu=samples, wheels=read)
         pose = end
     return float(pose[0, 3]), float(estimate[0, 3])
