@@ -297,8 +297,11 @@ def estimators(source: Source, page: Path, target: str) -> str:
 
 
 def paired(source: Source, page: Path, target: str, estimator: str) -> str:
-    """A sweep's paired ratios per scene and over all, one estimator (``sweep.paired_markdown``)."""
-    return sweep.paired_markdown(_estimator(source.rows(target), estimator))
+    """A sweep's paired ratios per scene and over all, one estimator (``sweep.paired_markdown``);
+    ``E/J``: estimator E's drives as judge J measured them."""
+    estimator, _, judge = estimator.partition("/")
+    rows = _estimator(source.rows(target), estimator)
+    return sweep.paired_markdown(sweep.judged_rows(rows, judge) if judge else rows)
 
 
 INTEGERS = ("scenes", "pairs", "departures_stanley", "departures_ladfn", "collisions_stanley", "collisions_ladfn")

@@ -107,3 +107,10 @@ def test_a_sweeps_rows_and_summary_carry_each_judges_drift_of_the_same_drives(tm
     assert sweep.read_settings(None, ["kiss"]) == "odometry:\n  judges:\n  - kiss\n"
     own = [{**row, "odometry": "kiss"} for row in back]  # kiss judging kiss's own drives: nothing to show
     assert sweep.judges(own) == [] and sweep.judges(own + back) == ["kiss"]
+    from ladfn_sumo.experiments.rendering import Source, paired
+
+    (tmp_path / "sweep").mkdir()
+    sweep.write_csv(rows, tmp_path / "sweep" / "results.csv")
+    judged = paired(Source(tmp_path), tmp_path / "page.md", "sweep", "loam/kiss")  # the docs' per-scene block
+    assert "| a | no filter | 1 | 2.00x |" in judged and "| b | no filter | 1 | 8.00x |" in judged
+    assert "| a | no filter | 1 | 1.00x |" in paired(Source(tmp_path), tmp_path / "page.md", "sweep", "loam")
