@@ -81,9 +81,10 @@ LONE = " --worlds lone --traffic none"
 KISS_PROBES = (("no_ground", "--drop ground road sidewalk"), ("no_noise", "--lidar noise_std=0"),
                ("at_speed", "--ramp 0"), ("beams64", "--lidar channels=64,points_per_second=1200000"))
 TARGETS: tuple[Target, ...] = (
-    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar",
-           (Step("python tools/reproduce_paper.py --jobs 2 --out {work}"),
-            Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + ("turn_cost.txt",), 75.0),
+    Target("paper", "the paper's comparison on scenes 1-5: 4 methods x 45/50/55 m x 3 seeds, loam and loam-lidar, "
+           "each drive judged by kiss and loam-lidar",
+           (Step("python tools/reproduce_paper.py --judges kiss loam-lidar --jobs 2 --out {work}"),
+            Step("python tools/turn_cost.py {work}", "turn_cost.txt")), SWEEP + JUDGED + ("turn_cost.txt",), 190.0),
     Target("paper_lc3", "the same, loam, with SUMO's 3-s continuous lane changes",
            (Step("python tools/reproduce_paper.py --odometry loam --config {configs}/lc3.yaml --jobs 2 --out {work}"),),
            SWEEP[:4] + ("settings.yaml",), 27.0, settings="lc3.yaml"),
