@@ -76,10 +76,9 @@ class GraphSettings(BaseModel):
     # passenger cars, Gillespie ch. 3): the LIDAR's axes then tilt off the road's by that, and its velocity in
     # them has an upward part; the vertical noise grows by it
     pitch_gradient: float = Field(1.5, ge=0.0)
-    # the body's pitch mode, which lags and overshoots a change of acceleration: natural frequency 1-1.5 Hz,
-    # damping ratio 0.2-0.4 (Gillespie ch. 5; Milliken ch. 18)
-    pitch_frequency: float = Field(1.3, gt=0.0)  # [Hz]
-    pitch_damping: float = Field(0.3, gt=0.0)
+    # the body's pitch mode, which lags and overshoots a change of acceleration (Gillespie ch. 5; Milliken ch. 18)
+    pitch_frequency: float = Field(1.3, gt=0.0)  # [Hz] its natural frequency (passenger cars 1-1.5)
+    pitch_damping: float = Field(0.3, gt=0.0)  # its damping ratio (0.2-0.4)
     # a braked wheel turns slower than it rolls by the deceleration over its tyre's slip stiffness (about 15 wheel
     # loads per unit slip, Pacejka ch. 1): the forward noise grows by that share of the speed
     slip_stiffness: float = Field(15.0, gt=0.0)
