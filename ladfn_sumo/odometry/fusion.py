@@ -151,7 +151,8 @@ class Fusion:
         gyro's bias and gravity from those at standstill."""
         s = self.settings
         self.extrinsic = imu.extrinsic
-        rest = imu.rest if imu.rest.any() else np.ones(len(imu.time), dtype=bool)
+        standing = bool(imu.rest.any())
+        rest = imu.rest if standing else np.ones(len(imu.time), dtype=bool)
         gyro_bias = imu.gyro[rest].mean(axis=0)
         up = imu.accel[rest].mean(axis=0)  # IMU axes at standstill
         moving = ~rest
@@ -176,9 +177,9 @@ class Fusion:
         # unmodelled scale-factor error reads as a bias, which a straight road then holds as a pitch that the map
         # turns into height
         accel_prior = s.accel_bias_prior * GRAVITY  # [m/s^2] the turn-on class
-        if imu.rest.any():  # without a standstill (a start at speed) the reference is a moving car's: the class
+        if standing:  # without a standstill (a start at speed) the reference is a moving car's: the class
             rate = len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9)  # [Hz] the samples'
-            accel_prior = min(accel_prior, s.accel_noise * GRAVITY / math.sqrt(float(imu.rest.sum()) / rate))
+            accel_prior = min(accel_prior, s.accel_noise * GRAVITY / math.sqrt(float(rest.sum()) / rate))
         bias_sigmas = np.r_[[accel_prior] * 3, [math.radians(s.gyro_bias_prior)] * 3]
         graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
         graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
@@ -303,7 +304,8 @@ class Fusion:
     def _wheel_factor(self, k: int, wheels: WheelSpeeds) -> gtsam.CustomFactor:
         """The car's velocity in the LIDAR's axes at state ``k``: at the rear axle forward the
         wheels' mean speed of the last report over the wheels' scale and across zero; above the
-        pitch centre up as the body's squat or dive under the wheels' acceleration tilts it."""
+        pitch centre up as the body's squat or dive under the wheels' acceleration tilts it.
+        Called once a state: it moves the body's pitch model on to the state's instant."""
         s = self.settings
         readings = wheels.speed.mean(axis=1)
         reading = float(readings[-1])
