@@ -107,7 +107,7 @@ def record_open_loop(
         box = sim.start()
         s0, start_lateral = sim.frame.to_frenet(np.array([[box.x, box.y]]))[0]
         ego = ScriptedEgo(sim.frame, s0, start_lateral if lateral is None else lateral, scenario.cruise_speed, ramp,
-                         tuple(shifts))
+                          tuple(shifts), (body or BodyConfig()).wheelbase)
         dt = sim.step_length
         length = distance or scenario.run_length or 100.0
         ticks = int(round((length / scenario.cruise_speed + 0.5 * ramp) / dt))
@@ -125,11 +125,13 @@ def record_open_loop(
 
 
 def _motion(ego: ScriptedEgo, t: float, dt: float) -> PlanarMotion:
-    """The scripted ego's path from t to t + dt (along its heading; the first tick stands still)."""
+    """The scripted ego's motion from t to t + dt: the box centre's speeds and slips at the
+    tick's ends (the rear axle rolls along the heading); the first tick stands still."""
     if dt <= 0.0:
         yaw = ego.pose(t)[2]
         return PlanarMotion(yaw, 0.0, 0.0, 0.0, 0.0, 0.1)
-    return PlanarMotion.between(ego.pose(t)[2], ego.pose(t + dt)[2], ego.speed_at(t), ego.speed_at(t + dt), 0.0, dt)
+    return PlanarMotion.between(ego.pose(t)[2], ego.pose(t + dt)[2], ego.box_speed(t), ego.box_speed(t + dt),
+                                ego.slip(t), dt, ego.slip(t + dt))
 
 
 def replay(recording: Recording, odometry: OdometryConfig) -> OpenLoopRun:

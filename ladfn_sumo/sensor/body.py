@@ -47,27 +47,41 @@ class BodyConfig(BaseModel):
 
 @dataclass(frozen=True)
 class PlanarMotion:
-    """The car's motion over one tick, in the ground plane: a kinematic bicycle with its
-    slip angle held over the tick, the speed changing at a constant rate (never below 0).
-    ``yaw_rate`` etc. at a time ``tau`` in [0, duration] into the tick."""
+    """The car's motion over one tick, in the ground plane: a kinematic bicycle whose slip
+    angle changes at a constant rate over the tick (from the tick's start to its end), the
+    speed changing at a constant rate (never below 0). ``yaw_rate`` etc. at a time ``tau``
+    in [0, duration] into the tick.
+
+    The slip's rate belongs in the acceleration: the box centre's velocity points at
+    heading + slip, so it turns at the yaw rate plus the slip's rate. Held per tick and
+    stepped between ticks, the slip's change would be a turn of the velocity that no
+    accelerometer sample holds — an IMU's velocity that misses the centre's sideways
+    velocity (speed x slip: 0.8 m/s in a 15 m lane change at 8 m/s)."""
 
     yaw: float  # [rad] heading of the box at the tick's start
     speed: float  # [m/s] at the start
     accel: float  # [m/s^2] over the tick
-    slip: float  # [rad] the velocity's angle from the heading (beta)
+    slip: float  # [rad] the velocity's angle from the heading (beta) at the tick's start
     curvature: float  # [rad/m] heading change per metre driven
     duration: float  # [s]
+    slip_rate: float = 0.0  # [rad/s] the slip's change over the tick
 
     @staticmethod
-    def between(yaw0: float, yaw1: float, speed0: float, speed1: float, slip: float, duration: float) -> "PlanarMotion":
-        """From the headings and speeds at the tick's ends; ``slip`` the velocity's angle from the heading."""
+    def between(yaw0: float, yaw1: float, speed0: float, speed1: float, slip: float, duration: float,
+                slip1: float | None = None) -> "PlanarMotion":
+        """From the headings, speeds and slips (``slip1``: the end's; None: ``slip`` held) at
+        the tick's ends; a slip is the velocity's angle from the heading."""
         distance = 0.5 * (speed0 + speed1) * duration
         turn = math.remainder(yaw1 - yaw0, 2 * math.pi)
         return PlanarMotion(yaw0, speed0, (speed1 - speed0) / duration, slip,
-                            turn / distance if distance > 1e-9 else 0.0, duration)
+                            turn / distance if distance > 1e-9 else 0.0, duration,
+                            0.0 if slip1 is None else (slip1 - slip) / duration)
 
     def speed_at(self, tau: np.ndarray) -> np.ndarray:
         return self.speed + self.accel * tau
+
+    def slip_at(self, tau: np.ndarray) -> np.ndarray:
+        return self.slip + self.slip_rate * np.asarray(tau)
 
     def distance_at(self, tau: np.ndarray) -> np.ndarray:
         return self.speed * tau + 0.5 * self.accel * tau**2
@@ -77,9 +91,13 @@ class PlanarMotion:
 
     def acceleration_at(self, tau: np.ndarray) -> np.ndarray:
         """(n, 2) the box centre's acceleration in the car's axes (x forward, y left):
-        along the velocity, and the centripetal v * yaw rate across it."""
-        v, rate = self.speed_at(tau), self.yaw_rate_at(tau)
-        c, s = math.cos(self.slip), math.sin(self.slip)
+        along the velocity, and across it the speed times the velocity's turn rate (the yaw
+        rate and the slip's)."""
+        v, rate = self.speed_at(tau), self.yaw_rate_at(tau) + self.slip_rate
+        if self.slip_rate:
+            c, s = np.cos(self.slip_at(tau)), np.sin(self.slip_at(tau))
+        else:  # held: the scalar's own (the closed loop's bicycle holds it)
+            c, s = math.cos(self.slip), math.sin(self.slip)
         return np.column_stack([self.accel * c - v * rate * s, self.accel * s + v * rate * c])
 
 

@@ -109,8 +109,9 @@ def test_route_frame_of_the_curved_scene_agrees_with_shapely():
 
 
 def test_a_scripted_lane_change_moves_by_its_offset_with_the_heading_of_its_path():
-    """ScriptedEgo.shifts: Y moves by ``by`` over ``over`` metres; the heading is the
-    path's own (checked by finite differences of the positions), straight before and after."""
+    """ScriptedEgo.shifts: Y moves by ``by`` over ``over`` metres; the heading is the rear
+    axle's path's own (checked by finite differences of its positions: a rolling car), straight
+    before and after."""
     import math
 
     import numpy as np
@@ -125,6 +126,8 @@ def test_a_scripted_lane_change_moves_by_its_offset_with_the_heading_of_its_path
     assert max(ego.offset(d)[1] for d in np.linspace(40, 55, 301)) == pytest.approx(3.5 * math.pi / 2 / 15, rel=1e-4)
     t = np.arange(0.0, 12.0, 0.01)
     poses = np.array([ego.pose(k) for k in t])
-    direction = np.arctan2(np.diff(poses[:, 1]), np.diff(poses[:, 0]))[300:]  # once moving
+    rear = poses[:, :2] - 0.5 * ego.wheelbase * np.column_stack([np.cos(poses[:, 2]), np.sin(poses[:, 2])])
+    direction = np.arctan2(np.diff(rear[:, 1]), np.diff(rear[:, 0]))[300:]  # once moving
     assert np.allclose(direction, 0.5 * (poses[300:-1, 2] + poses[301:, 2]), atol=1e-3)  # the ends: a curvature step
-    assert poses[-1, 2] == pytest.approx(frame.heading(np.array([20.0 + ego.travelled(t[-1])]))[0])
+    s, lateral = frame.to_frenet(rear[-1:])[0]
+    assert lateral == pytest.approx(3.5, abs=0.01) and poses[-1, 2] == pytest.approx(frame.heading(np.array([s]))[0])
