@@ -125,9 +125,9 @@ TARGETS: tuple[Target, ...] = (
     Target("closeness", "open-loop drift against the facades' distance, lane centre and hugging, loam and loam-lidar",
            (Step("python tools/closeness_curve.py --jobs 2 --out {work}"),), ("curve.csv", "summary.md", "curve.png"),
            15.0),
-    Target("calibration", "the estimators open loop on the purpose-built stretches (a)-(i), 3 seeds",
-           (Step("python tools/calibrate_odometry.py --jobs 2 --out {work}"),), ("drives.csv", "summary.md"), 15.0),
-    Target("calibration_kiss", "KISS-ICP open loop on the stretches (a)-(i), 3 seeds: the library's double downsample "
+    Target("calibration", "the estimators open loop on the purpose-built stretches (a)-(l), 3 seeds",
+           (Step("python tools/calibrate_odometry.py --jobs 2 --out {work}"),), ("drives.csv", "summary.md"), 30.0),
+    Target("calibration_kiss", "KISS-ICP open loop on the stretches (a)-(l), 3 seeds: the library's double downsample "
            "and the sparse-sensor single one", (Step("python tools/calibrate_odometry.py --backends kiss --variant "
                                                       "kiss-sparse:kiss.sparse=true --jobs 2 --out {work}"),),
            ("drives.csv", "summary.md"), 24.0),
