@@ -330,21 +330,27 @@ class LoamOdometry:
                      end: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The registration's cost about its end pose, linearised: its information (6x6) and
         gradient (6), rotation and translation about the sensor, world axes — the rows paired
-        anew at the solution, J^T W J and J^T W r at the final kernel, over the weighted
-        residuals' variance (at least the graph's floor) and the graph's inflation. With the
-        graph's prior in the registration the gradient is what the prior held against the
-        rows; without, about zero."""
+        anew at the solution, J^T W J and J^T W r at the final kernel, each layer's over its
+        own weighted residuals' variance (at least the graph's floor) and all over the graph's
+        inflation. A layer's residuals are its own kind (a point's distance to a line, to a
+        facade, to the ground) with their own spread — on the rich stretch (a) the edges'
+        about 4 cm, the facets' 3.4, the ground's 2 — and a layer of fewer than 10 weighted
+        rows gives none, as the rows as a whole gave none below 10: too few to say how far
+        they may be trusted. On a bare road the curbs give a handful a sweep ((j): a median
+        of 6 facets and 4 edges beside 1800 ground rows), which under the ground's pooled
+        variance counted as sure as the ground and pulled the pose along the road
+        (loam-fused on (j), seed 0: the sweeps' motion inside its 95 % bound 53 % of the
+        time, 90 % with each layer's own; through the bare bend (k) the same few rows' word on
+        the heading is lost too). With the graph's prior in the registration the
+        gradient is what the prior held against the rows; without, about zero."""
         s = self.settings
         motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
-        src, foot, normal, groups, _ = self._pairs(clouds, motion, end, max(s.max_correspondence, s.kernel),
-                                                   self._groups())
-        matrix, gradient, squares, weights, rows = information(src, foot, normal, groups, end[:3, 3].copy(),
-                                                               s.kernel)
-        if rows < 10:
+        layers, _ = self._layer_rows(clouds, motion, end, max(s.max_correspondence, s.kernel), self._groups())
+        matrix, gradient, pooled = layered_information(layers, end[:3, 3].copy(), s.kernel, s.graph.lidar_noise_floor)
+        if pooled is None:
             return np.zeros((6, 6)), np.zeros(6)
-        scale = max(squares / max(weights - 6.0, 1.0), s.graph.lidar_noise_floor**2) * s.graph.lidar_inflation
-        self._row_scale = scale
-        return matrix / scale, gradient / scale
+        self._row_scale = pooled * s.graph.lidar_inflation  # the registration weighs every row alike: its prior's units
+        return matrix / s.graph.lidar_inflation, gradient / s.graph.lidar_inflation
 
     def _tilt_held(self) -> bool:
         return self._gyro is not None and self.inertial is not None and self.inertial.holds_tilt
@@ -356,6 +362,11 @@ class LoamOdometry:
     def _pairs(self, clouds, motion, pose, reach, group, ids=None):
         """Rows (point, foot, normal, group) of every feature paired with its layer's map,
         and the pairs (map point ids per layer); ``ids``: pairs to keep."""
+        layers, paired = self._layer_rows(clouds, motion, pose, reach, group, ids)
+        return *(np.concatenate(column) for column in zip(*layers)), paired
+
+    def _layer_rows(self, clouds, motion, pose, reach, group, ids=None):
+        """``_pairs``' rows a layer at a time (a list of (point, foot, normal, group)), and the pairs."""
         rows, paired = [], {}
         for name, layer in self.maps.items():
             world = clouds[name].placed(motion, pose)
@@ -363,7 +374,31 @@ class LoamOdometry:
             make = line_rows if layer.lines else plane_rows
             src, foot, normal = make(world, paired[name], layer.flat_points(), layer.flat_axis())
             rows.append((src, foot, normal, np.full(len(src), group[name], dtype=np.int64)))
-        return *(np.concatenate(column) for column in zip(*rows)), paired
+        return rows, paired
+
+
+def layered_information(layers, centre: np.ndarray, kernel: float,
+                        floor: float) -> tuple[np.ndarray, np.ndarray, float | None]:
+    """The rows' information (6x6) and gradient (6) about the pose they were placed with
+    (``registration.information``: rotation about ``centre``, translation), each layer's
+    rows (a list of (point, foot, normal, group)) over that layer's own weighted residual
+    variance, at least ``floor`` squared; a layer with fewer than 10 weighted rows gives
+    nothing (no variance to speak of). Also the pooled variance of all rows [m^2] (None:
+    fewer than 10 in all)."""
+    matrix, gradient = np.zeros((6, 6)), np.zeros(6)
+    squares_all, weights_all, rows_all = 0.0, 0.0, 0
+    for src, foot, normal, groups in layers:
+        if len(src) < 10:
+            continue
+        part, pull, squares, weights, rows = information(src, foot, normal, groups, centre, kernel)
+        if rows < 10:
+            continue
+        variance = max(squares / max(weights - 1.0, 1.0), floor**2)
+        matrix, gradient = matrix + part / variance, gradient + pull / variance
+        squares_all, weights_all, rows_all = squares_all + squares, weights_all + weights, rows_all + rows
+    if rows_all < 10:
+        return matrix, gradient, None
+    return matrix, gradient, max(squares_all / max(weights_all - 6.0, 1.0), floor**2)
 
 
 def _moves(change: np.ndarray) -> float:

@@ -524,3 +524,27 @@ def test_the_graphs_factor_of_the_rows_is_their_cost_linearised_wherever_it_was_
     assert solved.x() == pytest.approx(3.0, abs=1e-3)  # along x the prior's word: no row pins it
     assert solved.y() == pytest.approx(-0.2 * 2500.0 / 2501.0, abs=1e-3)  # y: the rows' (2500 against 1)
     assert solved.rotation().yaw() == pytest.approx(0.01 * 400.0 / 401.0, abs=1e-4)
+
+
+def test_each_layers_rows_are_weighted_by_their_own_spread_and_a_handful_by_none():
+    """loam-fused's registration factor (``layered_information``): the ground's 2000 rows fit to
+    1 cm pin the height, a layer of 200 facets fit to 5 cm the lateral, 6 rows the forward. The
+    lateral's information is the facets' count over their own variance (5 cm: 200 / 0.05^2 =
+    8e4 per m^2), not over the rows' pooled one (about 1.8 cm, which made it eight times as sure);
+    the forward's, from six rows, none."""
+    from ladfn_sumo.odometry.loam import layered_information
+
+    rng = np.random.default_rng(3)
+
+    def layer(n, normal, sigma, group):
+        src = rng.uniform(-20.0, 20.0, (n, 3))
+        normals = np.tile(np.asarray(normal, dtype=float), (n, 1))
+        foot = src - rng.normal(0.0, sigma, n)[:, None] * normals
+        return src, foot, normals, np.full(n, group, dtype=np.int64)
+
+    layers = [layer(2000, (0, 0, 1), 0.01, 3), layer(200, (0, 1, 0), 0.05, 2), layer(6, (1, 0, 0), 0.01, 2)]
+    matrix, _, pooled = layered_information(layers, np.zeros(3), 0.5, 0.01)
+    assert matrix[5, 5] == pytest.approx(2000 / 0.01**2, rel=0.1)
+    assert matrix[4, 4] == pytest.approx(200 / 0.05**2, rel=0.2)
+    assert matrix[3, 3] == 0.0
+    assert 200 / pooled > 4 * matrix[4, 4]  # the pooled variance would have made the facets far surer
