@@ -71,6 +71,20 @@ imu:
   accel_turn_on_bias: 0.01
   accel_bias_instability: 5.0e-05
   accel_scale_error: 0.01
+wheels:
+  enabled: true
+  rate: 50.0
+  teeth: 48
+  radius: 0.31
+  radius_error: 0.005
+  wheel_radius_error: 0.001
+  tooth_error: 0.002
+  timer: 1.0e-06
+  floor: 0.3
+  slip_stiffness: 15.0
+  rear_brake_share: 0.3
+  rear_load_share: 0.4
+  track: 1.6
 odometry:
   backend: loam
   threads: 0
@@ -109,6 +123,30 @@ odometry:
     deskew: rounds
     deskew_rounds: 3
     imu: full
+    graph:
+      gyro_noise: 0.005
+      accel_noise: 7.0e-05
+      noise_scale: 10.0
+      gyro_bias_walk: 3.0
+      accel_bias_walk: 5.0e-05
+      gyro_bias_prior: 0.02
+      accel_bias_prior: 0.01
+      wheel_scale_prior: 0.01
+      wheel_speed_noise: 0.002
+      wheel_noise_floor: 0.03
+      wheel_stopped_noise: 0.2
+      lateral_noise: 0.05
+      rear_slip_gradient: 3.0
+      vertical_noise: 0.02
+      pitch_gradient: 1.5
+      pitch_frequency: 1.3
+      pitch_damping: 0.3
+      slip_stiffness: 15.0
+      pitch_centre_ahead: 1.35
+      lidar_noise_floor: 0.01
+      lidar_inflation: 30.0
+      lidar_tilt: false
+      prior: true
     bias_gain: 0.02
     tilt_window: 2.0
     degenerate_floor: 0.0
