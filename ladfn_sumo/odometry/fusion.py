@@ -32,6 +32,7 @@ zero.
 
 from __future__ import annotations
 
+import cmath
 import functools
 import math
 import time
@@ -40,7 +41,6 @@ import gtsam
 import numpy as np
 from gtsam.symbol_shorthand import B, S, V, X
 from pydantic import BaseModel, ConfigDict, Field
-from scipy.linalg import expm
 
 from ladfn_sumo.sensor.imu import ImuSamples
 from ladfn_sumo.sensor.wheels import WheelSpeeds
@@ -297,7 +297,7 @@ class Fusion:
         span = max(self.clock - self.pitch_clock, 0.0) if self.pitch_clock is not None else 0.0
         mode = np.array([[0.0, 1.0], [-omega**2, -2.0 * s.pitch_damping * omega]])  # (angle, rate)' = mode (.)
         # the acceleration held since the last state: the mode's exact response about the angle it settles at
-        angle, rate = np.array([target, 0.0]) + expm(mode * span) @ (np.asarray(self.body_pitch) - (target, 0.0))
+        angle, rate = np.array([target, 0.0]) + _expm2(mode * span) @ (np.asarray(self.body_pitch) - (target, 0.0))
         self.body_pitch, self.pitch_clock = (float(angle), float(rate)), self.clock
         return float(angle)
 
@@ -379,6 +379,16 @@ def rows_factor(key: int, registered: np.ndarray, information: np.ndarray, gradi
         return root @ offset + pull
 
     return gtsam.CustomFactor(gtsam.noiseModel.Unit.Create(6), [key], error)
+
+
+def _expm2(a: np.ndarray) -> np.ndarray:
+    """exp(a) of a real 2x2 matrix in closed form (Cayley-Hamilton): e^m (cosh(q) I +
+    sinh(q) / q (a - m I)), m half the trace and q^2 = m^2 - det (q imaginary: cos and sin) —
+    scipy's Pade expm costs milliseconds a call, this microseconds."""
+    m = 0.5 * (a[0, 0] + a[1, 1])
+    q = cmath.sqrt(m * m - (a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]))
+    ratio = cmath.sinh(q) / q if abs(q) > 1e-12 else 1.0
+    return (math.exp(m) * (cmath.cosh(q).real * np.eye(2) + ratio.real * (a - m * np.eye(2))))
 
 
 def _skew(v: np.ndarray) -> np.ndarray:

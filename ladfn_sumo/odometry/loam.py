@@ -289,7 +289,8 @@ class LoamOdometry:
                         prior, guess)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
-                    if _moves(twist(change)) < s.repair:
+                    self._settled = ids if _moves(twist(change)) < s.repair else None
+                    if self._settled is not None:
                         break  # the pose barely moved: the pairs would not change
         return begin, end, inliers, degenerate
 
@@ -345,7 +346,8 @@ class LoamOdometry:
         gradient is what the prior held against the rows; without, about zero."""
         s = self.settings
         motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
-        layers, _ = self._layer_rows(clouds, motion, end, max(s.max_correspondence, s.kernel), self._groups())
+        layers, _ = self._layer_rows(clouds, motion, end, max(s.max_correspondence, s.kernel), self._groups(),
+                                     getattr(self, "_settled", None))
         matrix, gradient, pooled = layered_information(layers, end[:3, 3].copy(), s.kernel, s.graph.lidar_noise_floor)
         if pooled is None:
             return np.zeros((6, 6)), np.zeros(6)

@@ -548,3 +548,17 @@ def test_each_layers_rows_are_weighted_by_their_own_spread_and_a_handful_by_none
     assert matrix[4, 4] == pytest.approx(200 / 0.05**2, rel=0.2)
     assert matrix[3, 3] == 0.0
     assert 200 / pooled > 4 * matrix[4, 4]  # the pooled variance would have made the facets far surer
+
+
+def test_the_pitch_modes_closed_form_exponential_is_scipys():
+    """The wheel factor's body pitch steps its mode by exp(A t) in closed form (``fusion._expm2``):
+    scipy's Pade ``expm`` to rounding, under-, critically and over-damped, from 0 to 10 s."""
+    from scipy.linalg import expm
+
+    from ladfn_sumo.odometry.fusion import _expm2
+
+    omega = 2 * np.pi * 1.3
+    for damping in (0.3, 1.0, 2.0):
+        for span in (0.0, 0.01, 0.1, 1.0, 10.0):
+            a = np.array([[0.0, 1.0], [-omega**2, -2.0 * damping * omega]]) * span
+            assert np.allclose(_expm2(a), expm(a), rtol=1e-12, atol=1e-14)
