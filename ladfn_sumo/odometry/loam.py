@@ -137,6 +137,7 @@ class LoamOdometry:
         # [m^2] a row's residual variance times the graph's inflation, the last sweep's: the rows' units
         self._row_scale = s.graph.lidar_noise_floor**2 * s.graph.lidar_inflation
         self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
+        self._settled: dict | None = None  # the last pairs, when the registration's last step left them valid
         self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
@@ -347,7 +348,7 @@ class LoamOdometry:
         s = self.settings
         motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
         layers, _ = self._layer_rows(clouds, motion, end, max(s.max_correspondence, s.kernel), self._groups(),
-                                     getattr(self, "_settled", None))
+                                     self._settled)
         matrix, gradient, pooled = layered_information(layers, end[:3, 3].copy(), s.kernel, s.graph.lidar_noise_floor)
         if pooled is None:
             return np.zeros((6, 6)), np.zeros(6)

@@ -83,6 +83,14 @@ class PlanarMotion:
     def slip_at(self, tau: np.ndarray) -> np.ndarray:
         return self.slip + self.slip_rate * np.asarray(tau)
 
+    def slip_cos_sin(self, tau: np.ndarray) -> tuple:
+        """cos and sin of the slip at ``tau``; a held slip's as scalars (the closed loop's
+        bicycle holds it: its figures stay the scalar functions' to the bit)."""
+        if self.slip_rate:
+            slip = self.slip_at(tau)
+            return np.cos(slip), np.sin(slip)
+        return math.cos(self.slip), math.sin(self.slip)
+
     def distance_at(self, tau: np.ndarray) -> np.ndarray:
         return self.speed * tau + 0.5 * self.accel * tau**2
 
@@ -94,10 +102,7 @@ class PlanarMotion:
         along the velocity, and across it the speed times the velocity's turn rate (the yaw
         rate and the slip's)."""
         v, rate = self.speed_at(tau), self.yaw_rate_at(tau) + self.slip_rate
-        if self.slip_rate:
-            c, s = np.cos(self.slip_at(tau)), np.sin(self.slip_at(tau))
-        else:  # held: the scalar's own (the closed loop's bicycle holds it)
-            c, s = math.cos(self.slip), math.sin(self.slip)
+        c, s = self.slip_cos_sin(tau)
         return np.column_stack([self.accel * c - v * rate * s, self.accel * s + v * rate * c])
 
 

@@ -95,7 +95,7 @@ class WheelSpeedSensor:
 
     def ground_speed(self, motion: PlanarMotion, tau: np.ndarray) -> np.ndarray:
         """(n, 2) [m/s] the rear wheels' contact points' speed along the car at ``tau`` into the tick."""
-        speed = motion.speed_at(tau) * (np.cos(motion.slip_at(tau)) if motion.slip_rate else math.cos(motion.slip))
+        speed = motion.speed_at(tau) * motion.slip_cos_sin(tau)[0]
         turn = 0.5 * self.config.track * motion.yaw_rate_at(tau)
         return np.maximum(np.stack([speed - turn, speed + turn], axis=1), 0.0)
 

@@ -115,9 +115,9 @@ class ScriptedEgo:
         scale = 1.0 - bend * lateral  # the road's length at Y per metre of the centre line
         yaw = line_yaw + np.arctan2(slope, scale)
         rate = np.hypot(scale, slope)  # metres rolled per metre of s
-        sigma = np.r_[0.0, np.cumsum(0.5 * (rate[1:] + rate[:-1]) * STEP)]
-        x0, y0 = self.frame.to_world(np.array([[start, lateral[0]]]))[0]
         step = 0.5 * (rate[1:] + rate[:-1]) * STEP
+        sigma = np.r_[0.0, np.cumsum(step)]
+        x0, y0 = self.frame.to_world(np.array([[start, lateral[0]]]))[0]
         x = x0 + np.r_[0.0, np.cumsum(step * np.cos(0.5 * (yaw[1:] + yaw[:-1])))]
         y = y0 + np.r_[0.0, np.cumsum(step * np.sin(0.5 * (yaw[1:] + yaw[:-1])))]
         return np.vstack([sigma, x, y, yaw, np.gradient(yaw, sigma)])
