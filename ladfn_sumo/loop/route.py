@@ -37,6 +37,10 @@ BRAKE = 1.5  # [m/s^2] the braking rate the speed profile and the stops plan wit
 # benchmark, oracle: 2 of 30 routes); with the speed cap alone its swing back still reached 4 m/s^2
 # (docs/closed-loop.md)
 EXIT = 20.0
+# [s] ... and the speed waits for the car's sharpest bend over this long: in the swing back out of a tight turn the
+# wheels pass through straight, and a car that sped up there swung wider still (route 7 of the benchmark: it left
+# the road 95 m in, yawing back at 30 deg/s at 5.6 m/s)
+SETTLE = 1.0
 CHANGE = 40.0  # [m] the longest lane change to a lane that leads on, before a junction
 STEP = 2.0  # [m] between the lane path's points on an edge
 SPAN = 3.0  # [m] either side of a point, over which the path's curvature is measured

@@ -27,6 +27,7 @@ from ladfn_sumo.loop.route import (
     CURVE_ACCEL,
     EXIT,
     LATERAL_LIMIT,
+    SETTLE,
     LanePlan,
     change_length,
     signal_says_stop,
@@ -191,6 +192,7 @@ class Decider:
                         for k, sec in enumerate(sections) if sec.junction and k > 0]
         self.held_to = -math.inf  # [m] once handed back early, LADFN follows the lanes through that junction
         self.s_start: float | None = None  # [m] where the estimate began on the route frame
+        self.bends: list[tuple[float, float]] = []  # (t [s], curvature [1/m]) of the car's own bend, turning
 
     def __call__(self, t: float, seen: Estimate, car: BicycleState, traffic: tuple[VehicleBox, ...],
                  signals: dict[str, str] | None = None) -> Command:
@@ -218,7 +220,7 @@ class Decider:
             self.path = self.lanes.path
             speed = self.cruise if at_junction else self._traffic_speed(car, traffic)  # at a junction: the caps
         turning = any(s0 - self.half <= s_est <= s1 + EXIT for s0, s1 in self.junctions)  # a junction and its exit
-        speed = self._capped(speed, s_est, car, around, signals or {}, holding, turning)
+        speed = self._capped(speed, s_est, car, around, signals or {}, holding, self._own_bend(t, car, turning))
         lap(self.timing, "planner", clock)
         return Command(self.path, speed, LATERAL_LIMIT if turning else math.inf)  # in a turn the steering bounded
 
@@ -247,15 +249,25 @@ class Decider:
                 break
         return -math.inf
 
+    def _own_bend(self, t: float, car: BicycleState, turning: bool) -> float | None:
+        """[1/m] through a junction and its exit, the sharpest of the car's own bend over the
+        last ``SETTLE`` seconds (None elsewhere): the wheels pass through straight in the swing
+        back out of a tight turn, and the speed waits until the car has settled."""
+        if not turning:
+            self.bends.clear()
+            return None
+        self.bends = [(ts, c) for ts, c in self.bends if ts > t - SETTLE - 1e-9]
+        self.bends.append((t, abs(math.tan(car.steer)) / self.config.stanley.wheelbase))
+        return max(c for _, c in self.bends)
+
     def _capped(self, speed: float, s: float, car: BicycleState, around, signals, lane_following: bool,
-                turning: bool) -> float:
-        """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own)
-        and the next stop line at red allow, nor (when following the lane) the vehicle ahead
-        in it and a vehicle beside it in the lane a lane change moves to."""
+                bend: float | None) -> float:
+        """``speed`` [m/s] no faster than the bends ahead (near a junction also the car's own,
+        ``bend``) and the next stop line at red allow, nor (when following the lane) the
+        vehicle ahead in it and a vehicle beside it in the lane a lane change moves to."""
         speed = min(speed, self.lanes.speed_at(s, 2.0 * car.speed * LAG))
-        if turning:  # the car's own bend, at the limit
-            curvature = abs(math.tan(car.steer)) / self.config.stanley.wheelbase
-            speed = min(speed, math.sqrt(CURVE_ACCEL / max(curvature, 1e-9)))
+        if bend is not None:  # the car's own bend, at the limit
+            speed = min(speed, math.sqrt(CURVE_ACCEL / max(bend, 1e-9)))
         front = s + self.half
         for stop in self.lanes.stops:
             if stop.s > front - 0.5:  # the next stop line ahead

@@ -84,8 +84,8 @@ class PlanarMotion:
         return self.slip + self.slip_rate * np.asarray(tau)
 
     def slip_cos_sin(self, tau: np.ndarray) -> tuple:
-        """cos and sin of the slip at ``tau``; a held slip's as scalars (the closed loop's
-        bicycle holds it: its figures stay the scalar functions' to the bit)."""
+        """cos and sin of the slip at ``tau``; a held slip's (a straight, a steady arc) as
+        scalars."""
         if self.slip_rate:
             slip = self.slip_at(tau)
             return np.cos(slip), np.sin(slip)

@@ -95,3 +95,47 @@ def test_the_wheels_turn_at_most_at_the_steering_rate():
     assert first.yaw == pytest.approx(bicycle_step(BicycleState(0.0, 0.0, 0.0, 8.0), 0.035, 0.0, 0.1, 2.7).yaw)
     back = bicycle_step(state, -0.5, 0.0, 0.1, 2.7, steer_rate=0.35)
     assert back.steer == pytest.approx(0.14)
+
+
+def test_the_imus_path_over_each_bicycle_step_integrates_to_the_bicycles_own_motion_in_a_lane_change():
+    """The closed loop moves the car by ``bicycle_step`` and gives the body and the IMU
+    ``step_motion``'s path over the same step: the path's acceleration, integrated tick by tick in
+    the world's axes, keeps the bicycle's velocity (speed along heading + slip) and its positions
+    through a 3 s lane change at 8 m/s (slip up to 3 deg, 0.4 m/s sideways). With the slip held
+    over each tick the velocity's turn by the slip's change is lost."""
+    from dataclasses import replace
+
+    from ladfn_sumo.control.vehicle import step_motion
+
+    dt, wheelbase = 0.1, 2.7
+
+    def velocity(state):
+        course = state.yaw + math.atan(0.5 * math.tan(state.steer))
+        return state.speed * np.array([math.cos(course), math.sin(course)])
+
+    states = [BicycleState(0.0, 0.0, 0.0, 8.0)]
+    for k in range(30):
+        steer = 0.103 * math.sin(2 * math.pi * (k + 1) * dt / 3.0)
+        states.append(bicycle_step(states[-1], steer, 0.0, dt, wheelbase, steer_rate=0.35))
+    assert max(abs(math.atan(0.5 * math.tan(s.steer))) for s in states) > math.radians(2.8)
+    for held in (False, True):
+        v, p = velocity(states[0]), np.array([states[0].x, states[0].y])
+        worst_v = worst_p = 0.0
+        for before, after in zip(states[:-1], states[1:]):
+            motion = step_motion(before, after, dt)
+            motion = replace(motion, slip_rate=0.0) if held else motion
+            tau = np.linspace(0.0, dt, 401)
+            rate = motion.yaw_rate_at(tau)
+            yaw = motion.yaw + np.r_[0.0, np.cumsum(0.5 * np.diff(tau) * (rate[1:] + rate[:-1]))]
+            local = motion.acceleration_at(tau)
+            world = np.column_stack([np.cos(yaw) * local[:, 0] - np.sin(yaw) * local[:, 1],
+                                     np.sin(yaw) * local[:, 0] + np.cos(yaw) * local[:, 1]])
+            speeds = v + np.r_[[np.zeros(2)], np.cumsum(0.5 * np.diff(tau)[:, None] * (world[1:] + world[:-1]), axis=0)]
+            p = p + np.trapezoid(speeds, tau, axis=0)
+            v = speeds[-1]
+            worst_v = max(worst_v, float(np.linalg.norm(v - velocity(after))))
+            worst_p = max(worst_p, float(np.linalg.norm(p - [after.x, after.y])))
+        if held:
+            assert worst_v > 0.3, worst_v
+        else:
+            assert worst_v < 0.02 and worst_p < 0.01, (worst_v, worst_p)

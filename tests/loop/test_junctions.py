@@ -126,8 +126,10 @@ def test_out_of_a_tight_right_turn_the_car_straightens_before_it_speeds_up(tmp_p
     """Route 7 of the benchmark's seed 0 (the 4 x 4 grid, C3D3 D3D2 D2C2, a right turn from
     the right lane): accelerating while still turning at 30-50 deg/s, Vanilla Stanley ran
     wide and its correction left the road 93 m in; the speed now waits for the car's own
-    bend through the junction and just after it (route.EXIT), and there the steering is bounded
-    by the lateral acceleration: the swing back out of the turn reached 4 m/s^2 without it."""
+    bend through the junction and just after it (route.EXIT) — its sharpest over the last second
+    (route.SETTLE): the wheels pass through straight in the swing back, and a car that sped up
+    there left the road 95 m in — and there the steering is bounded by the lateral
+    acceleration: the swing back out of the turn reached 4 m/s^2 without it."""
     from ladfn_sumo.experiments import junctions
 
     nets = junctions.networks(tmp_path / "networks", ROOT)
