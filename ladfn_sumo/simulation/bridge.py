@@ -34,14 +34,14 @@ class SumoConfig(BaseModel):
     step_length: float = Field(0.1, gt=0.0, le=1.0)  # [s]; one tick, one LIDAR sweep
     max_insert_wait: float = Field(30.0, gt=0.0)  # [s] simulated wait for the ego to depart
     warnings: bool = False  # SUMO's own warnings on stderr (emergency braking etc.)
-    # [s] how long the traffic's lane changes take (SUMO's --lanechange.duration); 0: SUMO's default, a whole
-    # lane in one step (docs/regime.md: what that does to the estimate)
-    lane_change_duration: float = Field(0.0, ge=0.0, le=10.0)
+    # [s] how long the traffic's lane changes take (SUMO's --lanechange.duration): a van takes seconds to cross
+    # a lane; 0: SUMO's own default, a whole lane in one step (docs/regime.md: what that did to the estimate)
+    lane_change_duration: float = Field(3.0, ge=0.0, le=10.0)
     extra_args: list[str] = []  # appended to SUMO's command line
 
     @model_validator(mode="after")
     def _one_lane_change_duration(self) -> "SumoConfig":
-        if self.lane_change_duration > 0 and "--lanechange.duration" in self.extra_args:
+        if "lane_change_duration" in self.model_fields_set and "--lanechange.duration" in self.extra_args:
             raise ValueError("lane_change_duration and --lanechange.duration in extra_args: give one of them")
         return self
 
@@ -77,7 +77,7 @@ class SumoBridge:
         ]
         if not self.config.warnings:
             cmd += ["--no-warnings", "true"]
-        if self.config.lane_change_duration > 0:
+        if self.config.lane_change_duration > 0 and "--lanechange.duration" not in self.config.extra_args:
             cmd += ["--lanechange.duration", f"{self.config.lane_change_duration:g}"]
         return cmd + list(self.config.extra_args)
 

@@ -1,6 +1,7 @@
 """With the sprung body, the IMU and loam's use of it off, the loop is the one before them
 and before the tick became stages (issue 23): two short closed-loop runs of scene 3 give the
-metrics recorded with the code of commit afe57d8 (the first 60 m, seed 0, 45 m, loam)."""
+metrics recorded before (the first 60 m, seed 0, 45 m, the LIDAR-only loam) — a refactor of
+the loop must leave them; a change of what the car does records them again, saying why."""
 
 from __future__ import annotations
 
@@ -13,15 +14,16 @@ from ladfn_sumo.config import load_config
 from ladfn_sumo.loop import ClosedLoop
 from ladfn_sumo.simulation.scenario import load_scenario
 
-BEFORE = {  # recorded at afe57d8
-    ("ladfn", False): {"avg_drift_m": 0.16089922163648115, "final_drift_m": 0.26555314188605716,
-                       "yaw_offset_deg": 0.254926220516881, "ape_rmse_m": 0.17485448752002572,
-                       "distance_m": 60.82506988552629, "end_reason": "goal", "ticks": 105, "min_gap_m": 1.5,
-                       "after_start_final_drift_m": 0.06304967387676676, "yaw_rate_max_deg_s": 27.266},
-    ("stanley", True): {"avg_drift_m": 0.12095030775207193, "final_drift_m": 0.22799744608779945,
-                        "yaw_offset_deg": 0.19213501520315585, "ape_rmse_m": 0.14033442261109466,
-                        "distance_m": 60.36069903993998, "end_reason": "goal", "ticks": 102, "min_gap_m": 1.495,
-                        "after_start_final_drift_m": 0.029307925044345498, "yaw_rate_max_deg_s": 0.447},
+BEFORE = {  # recorded again when the bicycle moved along the step's mean heading and slip, with the traffic's 3 s
+    # lane changes (the commit after 2cd6db3; at afe57d8: LADFN 0.1609 m average drift, Stanley + F 0.1210)
+    ("ladfn", False): {"avg_drift_m": 0.1968519327793918, "final_drift_m": 0.3864203488114497,
+                       "yaw_offset_deg": 0.03200318192536941, "ape_rmse_m": 0.2365436974784168,
+                       "distance_m": 61.458744228564534, "end_reason": "goal", "ticks": 101, "min_gap_m": 1.5,
+                       "after_start_final_drift_m": 0.18390428887064475, "yaw_rate_max_deg_s": 45.062},
+    ("stanley", True): {"avg_drift_m": 0.1518052086264138, "final_drift_m": 0.2989693978459351,
+                        "yaw_offset_deg": 0.24671409955561688, "ape_rmse_m": 0.17619686563278775,
+                        "distance_m": 60.36069903994, "end_reason": "goal", "ticks": 102, "min_gap_m": 1.495,
+                        "after_start_final_drift_m": 0.013386492630023606, "yaw_rate_max_deg_s": 0.544},
 }
 
 

@@ -110,6 +110,8 @@ def test_a_lane_change_duration_is_given_once():
     from pydantic import ValidationError
 
     # its effect: tests/experiments/test_lane_changes
-    assert SumoConfig(lane_change_duration=3).lane_change_duration == 3
+    assert SumoConfig().lane_change_duration == 3  # continuous lane changes by default
+    # SUMO's own option in extra_args stands in for the default, not beside a value given here
+    assert SumoConfig(extra_args=["--lanechange.duration", "2"]).extra_args == ["--lanechange.duration", "2"]
     with pytest.raises(ValidationError, match="give one of them"):
         SumoConfig(lane_change_duration=3, extra_args=["--lanechange.duration", "2"])
