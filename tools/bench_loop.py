@@ -1,6 +1,6 @@
 #!/usr/bin/env python
 """Benchmark the closed loop: for each stage (SUMO, world, the sprung body, the IMU and the
-wheel speeds, LIDAR, features and y_c, odometry, the fused graph (loam-fused:
+wheel speeds, LIDAR, features and y_c, odometry, the fused graph (loam:
 preintegration and iSAM2, out of the odometry's time), the judging estimators, planner, control, the recorder;
 "other" is the rest) the median, p90 and mean ms a tick and its share, and the real-time factor,
 on scene 3 with the default settings (LADFN, loam with the IMU, 45 m).
@@ -80,7 +80,7 @@ def main() -> None:
               f"{wall:.1f} s wall, real-time factor {simulated / wall:.2f}x" + (f"; a sweep: {work}" if work else ""))
     print("\n| stage | " + " | ".join(f"{name}: median / p90 / mean ms, share" for name in runs) + " |")
     print("|---|" + "---|" * len(runs))
-    shown = [s for s in STAGES if s != "graph" or any("graph" in ticks for ticks, *_ in runs.values())]  # loam-fused
+    shown = [s for s in STAGES if s != "graph" or any("graph" in ticks for ticks, *_ in runs.values())]  # the fused loam
     for stage in shown + ["other", "tick"]:
         cells = []
         for ticks, _, _, n, _ in runs.values():

@@ -180,9 +180,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
-    parser.add_argument("--backends", nargs="+", default=["loam", "loam-fused", "loam-lidar", "loam-gyro", "kiss"],
-                        choices=list(ESTIMATORS), help="loam: with the car's IMU (odometry/inertial.py); loam-fused: "
-                        "one factor graph of the LIDAR, the IMU and the wheel speeds (odometry/fusion.py); "
+    parser.add_argument("--backends", nargs="+", default=["loam", "loam-filter", "loam-lidar", "loam-gyro", "kiss"],
+                        choices=list(ESTIMATORS), help="loam: one factor graph of the LIDAR, the IMU and the wheel speeds "
+                        "(odometry/fusion.py); loam-filter: the hand-written IMU filter (odometry/inertial.py); "
                         "loam-lidar: the paper's LIDAR-only; loam-gyro: the gyro only; kiss: KISS-ICP")
     parser.add_argument("--variant", action="append", default=[], metavar="NAME:KEY=VALUE,...",
                         help="a variant of the paper's LIDAR-only loam registering the same sweeps, "
@@ -229,7 +229,7 @@ def summary(results: list, named: dict, args) -> str:
         ([f"the sensor with {args.lidar}"] if args.lidar else [])
     if probes:
         lines[0] += f" ({'; '.join(probes)})"
-    # an estimator with a covariance (loam-fused) also: the share of sweeps whose motion's NEES is inside its 95 % bound
+    # an estimator with a covariance (loam) also: the share of sweeps whose motion's NEES is inside its 95 % bound
     consistent = {n for n in named if all("nees_inside_pct" in r[3] for r in results if r[0] == n)}
     header = " | ".join(f"{n} drift % | {n} z % | {n} ramp m | {n} ms" + (f" | {n} NEES in 95 %" if n in consistent
                                                                           else "") for n in named)

@@ -46,13 +46,13 @@ def main(argv=None) -> None:
 
     print(f"{args.recording}{' +F' if args.filter else ''}:")
     meta = json.loads((args.recording / "meta.json").read_text())
-    if "loam-fused" in args.estimators:
+    if "loam" in args.estimators:
         missing = [what for what, there in (("IMU samples", (args.recording / "imu.csv").is_file()),
                                             ("wheel speeds", (args.recording / "wheels.csv").is_file()
                                              and "axle_m" in (meta.get("wheels") or {}))) if not there]
         if missing:  # the graph takes what there is: the IMU alone, or nothing (the LIDAR-only loam)
             alone = "the LIDAR-only loam" if "IMU samples" in missing else "the LIDAR and the IMU's graph"
-            print(f"  (the recording has no {' and no '.join(missing)}: loam-fused is {alone} here)")
+            print(f"  (the recording has no {' and no '.join(missing)}: loam is {alone} here)")
     try:
         for name in args.estimators:
             start = time.perf_counter()

@@ -97,10 +97,11 @@ class LoamSettings(BaseModel):
     # estimate and aligned again; "off": the points come deskewed
     deskew: Literal["rounds", "off"] = "rounds"
     deskew_rounds: int = Field(3, ge=1)  # at most (fewer when deskewing again moves no feature by ``repair``)
-    # the car's IMU (odometry/inertial.py): "off" the paper's LIDAR-only LOAM; "gyro" the guess's and the
-    # deskew's rotation from the gyro; "full" roll and pitch also held to gravity; "graph": the pose fused with
-    # the preintegrated IMU and the wheel speeds in one factor graph (odometry/fusion.py). Without IMU samples: off
-    imu: Literal["off", "gyro", "full", "graph"] = "full"
+    # the car's IMU: "graph" (the default) the pose fused with the preintegrated IMU and the wheel speeds in one
+    # factor graph (odometry/fusion.py); "off" the paper's LIDAR-only LOAM; the hand-written filter
+    # (odometry/inertial.py) the graph replaced: "gyro" the guess's and the deskew's rotation from the gyro,
+    # "full" roll and pitch also held to gravity. Without IMU samples: off
+    imu: Literal["off", "gyro", "full", "graph"] = "graph"
     graph: GraphSettings = GraphSettings()  # "graph"'s noise figures
     bias_gain: float = Field(0.02, ge=0.0, le=1.0)  # a sweep's share of the LIDAR's word on the gyro's bias
     tilt_window: float = Field(2.0, gt=0.5)  # [s] "full": specific force and velocity averaged over this
@@ -341,7 +342,7 @@ class LoamOdometry:
         they may be trusted. On a bare road the curbs give a handful a sweep ((j): a median
         of 6 facets and 4 edges beside 1800 ground rows), which under the ground's pooled
         variance counted as sure as the ground and pulled the pose along the road
-        (loam-fused on (j), seed 0: the sweeps' motion inside its 95 % bound 53 % of the
+        (the fused loam on (j), seed 0: the sweeps' motion inside its 95 % bound 53 % of the
         time, 90 % with each layer's own; through the bare bend (k) the same few rows' word on
         the heading is lost too). With the graph's prior in the registration the
         gradient is what the prior held against the rows; without, about zero."""

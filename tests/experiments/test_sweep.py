@@ -216,7 +216,7 @@ def test_a_sweeps_settings_lie_under_each_runs_own(tmp_path):
     job = sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam", settings=settings)
     config = sweep.job_config(job)
     assert config.planner.start_hold == 0.0 and config.odometry.loam.degenerate_floor == 30
-    assert config.odometry.loam.imu == "full" and config.run.method == "ladfn" and config.run.filter
+    assert config.odometry.loam.imu == "graph" and config.run.method == "ladfn" and config.run.filter
     assert config.run.seed == 2 and config.lidar.range == 50.0
     default = sweep.job_config(sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam"))
     assert default.planner.start_hold == 4.0 and default.odometry.loam.degenerate_floor == 0

@@ -255,7 +255,7 @@ def test_a_flag_on_top_of_a_config_file_keeps_the_files_other_keys_of_that_secti
 
     (tmp_path / "f.yaml").write_text("odometry: {loam: {degenerate_floor: 30, imu: off}}\nlidar: {range: 50}\n")
     config = load_config(tmp_path / "f.yaml", {"odometry": estimator_settings("loam"), "lidar": {"noise_std": 0.0}})
-    assert config.odometry.loam.degenerate_floor == 30 and config.odometry.loam.imu == "full"
+    assert config.odometry.loam.degenerate_floor == 30 and config.odometry.loam.imu == "graph"
     assert config.lidar.range == 50 and config.lidar.noise_std == 0.0
 
 

@@ -527,7 +527,7 @@ def test_the_graphs_factor_of_the_rows_is_their_cost_linearised_wherever_it_was_
 
 
 def test_each_layers_rows_are_weighted_by_their_own_spread_and_a_handful_by_none():
-    """loam-fused's registration factor (``layered_information``): the ground's 2000 rows fit to
+    """the fused loam's registration factor (``layered_information``): the ground's 2000 rows fit to
     1 cm pin the height, a layer of 200 facets fit to 5 cm the lateral, 6 rows the forward. The
     lateral's information is the facets' count over their own variance (5 cm: 200 / 0.05^2 =
     8e4 per m^2), not over the rows' pooled one (about 1.8 cm, which made it eight times as sure);

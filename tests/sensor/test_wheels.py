@@ -74,13 +74,17 @@ def test_the_same_seed_reads_the_same_and_a_bad_setting_is_refused():
     assert np.isfinite(a).all()
 
 
-def test_the_wheel_speeds_change_nothing_the_car_does(tiny_scene, tmp_path):
-    """Their own random stream, read by no estimator yet: a run with them off is the same run."""
+def test_the_wheel_speeds_change_nothing_the_car_does_but_through_the_graph_that_reads_them(tiny_scene, tmp_path):
+    """Their own random stream: with an estimator that does not read them (the hand-written
+    filter's loam) a run with them off is the same run; the default graph takes them."""
     from ladfn_sumo.run import main as run_main
 
     off = tmp_path / "off.yaml"
     off.write_text("wheels:\n  enabled: false\n")
-    run_main([str(tiny_scene), "--out", str(tmp_path / "on"), "--quiet"])
-    run_main([str(tiny_scene), "--out", str(tmp_path / "off"), "--quiet", "--config", str(off)])
+    for estimator in ("loam-filter", "loam"):
+        run_main([str(tiny_scene), "--out", str(tmp_path / f"on_{estimator}"), "--quiet", "--odometry", estimator])
+        run_main([str(tiny_scene), "--out", str(tmp_path / f"off_{estimator}"), "--quiet", "--odometry", estimator,
+                  "--config", str(off)])
+    assert (tmp_path / "on_loam" / "est.tum").read_bytes() != (tmp_path / "off_loam" / "est.tum").read_bytes()
     for name in ("gt.tum", "est.tum", "trace.csv"):
-        assert (tmp_path / "on" / name).read_bytes() == (tmp_path / "off" / name).read_bytes(), name
+        assert (tmp_path / "on_loam-filter" / name).read_bytes() == (tmp_path / "off_loam-filter" / name).read_bytes(), name
