@@ -145,9 +145,10 @@ TARGETS: tuple[Target, ...] = (
            ("summary.md", "rows.json"), 30.0),
     Target("bench_lidar", "what a sweep costs per casting engine, scene 3 with its traffic (a machine's speed)",
            (Step("python tools/bench_lidar.py", "bench_lidar.txt"),), ("bench_lidar.txt",), 2.0),
-    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam and loam-lidar, each also judged by kiss "
-           "and loam-lidar (a machine's speed)",
-           (Step("python tools/bench_loop.py --estimators loam loam-lidar --judges kiss loam-lidar",
+    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam (the fused graph), loam-filter (the "
+           "hand-written IMU filter it replaced) and loam-lidar side by side, each also judged by kiss and loam-lidar "
+           "(a machine's speed)",
+           (Step("python tools/bench_loop.py --estimators loam loam-filter loam-lidar --judges kiss loam-lidar",
                  "bench_loop.txt"),),
            ("bench_loop.txt",), 3.0),
 )

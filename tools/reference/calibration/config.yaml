@@ -10,7 +10,7 @@ sumo:
   step_length: 0.1
   max_insert_wait: 30.0
   warnings: false
-  lane_change_duration: 0.0
+  lane_change_duration: 3.0
   extra_args: []
 world:
   seed: 0
@@ -122,7 +122,7 @@ odometry:
     ground_vertical: true
     deskew: rounds
     deskew_rounds: 3
-    imu: full
+    imu: graph
     graph:
       gyro_noise: 0.005
       accel_noise: 7.0e-05
