@@ -10,7 +10,7 @@ sumo:
   step_length: 0.1
   max_insert_wait: 30.0
   warnings: false
-  lane_change_duration: 0.0
+  lane_change_duration: 3.0
   extra_args: []
 world:
   seed: 0
@@ -122,7 +122,31 @@ odometry:
     ground_vertical: true
     deskew: rounds
     deskew_rounds: 3
-    imu: full
+    imu: graph
+    graph:
+      gyro_noise: 0.005
+      accel_noise: 7.0e-05
+      noise_scale: 10.0
+      gyro_bias_walk: 3.0
+      accel_bias_walk: 5.0e-05
+      gyro_bias_prior: 0.02
+      accel_bias_prior: 0.01
+      wheel_scale_prior: 0.01
+      wheel_speed_noise: 0.002
+      wheel_noise_floor: 0.03
+      wheel_stopped_noise: 0.2
+      lateral_noise: 0.05
+      rear_slip_gradient: 3.0
+      vertical_noise: 0.02
+      pitch_gradient: 1.5
+      pitch_frequency: 1.3
+      pitch_damping: 0.3
+      slip_stiffness: 15.0
+      pitch_centre_ahead: 1.35
+      lidar_noise_floor: 0.01
+      lidar_inflation: 30.0
+      lidar_tilt: false
+      prior: true
     bias_gain: 0.02
     tilt_window: 2.0
     degenerate_floor: 0.0
