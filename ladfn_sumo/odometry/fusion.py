@@ -11,7 +11,8 @@ it (LIO-SAM: Shan et al., IROS 2020): one GTSAM factor graph, solved incremental
   (the LIDAR's, turned by the gyro's rate to the axle), forward the two wheels' mean over
   the wheels' scale (one unknown of the run: the effective radius's error, which the graph
   would otherwise take for an accelerometer bias, and that for a tilt), across and up zero
-  — the non-holonomic constraint of a rolling car;
+  — the non-holonomic constraint of a rolling car — but for the body's expected pitch
+  (squat and dive) and roll (in a bend) on its springs;
 - the scan-to-map registration's rows (``loam.py``), their cost linearised at the
   registration's solution: the normal-equation matrix J^T W J and the gradient J^T W r over
   the residuals' variance (``rows_factor``): a direction no row pins carries no weight, and
@@ -76,6 +77,10 @@ class GraphSettings(BaseModel):
     # passenger cars, Gillespie ch. 3): the LIDAR's axes then tilt off the road's by that, and its velocity in
     # them has an upward part; the vertical noise grows by it
     pitch_gradient: float = Field(1.5, ge=0.0)
+    # [deg/g] the body's outward roll on its springs per g of lateral acceleration (3-7 on passenger cars,
+    # Gillespie ch. 3): in a bend the point between the axles moves sideways at the yaw rate times its distance
+    # ahead of the rear axle, and in the rolled LIDAR's axes part of that is down — expected, as uncertain again
+    roll_gradient: float = Field(4.0, ge=0.0)
     # the body's pitch mode, which lags and overshoots a change of acceleration (Gillespie ch. 5; Milliken ch. 18)
     pitch_frequency: float = Field(1.3, gt=0.0)  # [Hz] its natural frequency (passenger cars 1-1.5)
     pitch_damping: float = Field(0.3, gt=0.0)  # its damping ratio (0.2-0.4)
@@ -334,10 +339,14 @@ class Fusion:
         # pitch mode responds: the road's forward velocity has a part along the LIDAR's tilted up axis, expected
         # -speed x pitch, as uncertain again (the car's own figures are a model's)
         squat = speed * self._pitch(accel)
-        vertical = math.hypot(s.vertical_noise, squat)
-        bend = speed * abs(float(self.rate[2])) / GRAVITY  # [g] the lateral acceleration (speed x yaw rate)
+        yaw_rate = float(self.rate[2])
+        bend = speed * abs(yaw_rate) / GRAVITY  # [g] the lateral acceleration (speed x yaw rate)
+        # rolled outward (left side up in a left turn), the LIDAR's up axis leans towards the bend's outside while
+        # the point between the axles moves towards its inside: its velocity has a part down that axis, in either bend
+        lean = math.radians(s.roll_gradient) * bend * abs(yaw_rate) * s.pitch_centre_ahead
+        vertical = math.hypot(s.vertical_noise, squat, lean)
         lateral = math.hypot(s.lateral_noise, speed * math.radians(s.rear_slip_gradient) * bend)
-        measured = np.array([speed, 0.0, -squat])
+        measured = np.array([speed, 0.0, -squat - lean])
         axle = np.asarray(wheels.axle, dtype=float)
         spin = np.cross(self.rate, axle)  # the rear axle's velocity beyond the LIDAR's (its forward and lateral)
         spin[2] = np.cross(self.rate, axle + (s.pitch_centre_ahead, 0.0, 0.0))[2]  # the pitch centre's (its vertical)

@@ -325,8 +325,9 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     """A car braking at 3 m/s^2 on a level road for 3 s, its body pitched nose down by the
     graph's own pitch gradient (its pitch mode settled) and turning at 0.2 rad/s: the LIDAR's
     velocity that makes the rear axle roll along the road at the wheels' speed (no slide) and
-    the pitch centre keep its height is the factor's zero, and a LIDAR climbing at 0.2 m/s
-    more (three times the dive's own part) is more than 2 sigma off."""
+    the pitch centre keep its height is the factor's zero (the body also rolled outward by
+    the graph's roll gradient), and a LIDAR climbing at 0.2 m/s more (three times the dive's
+    own part) is more than 2 sigma off."""
     import math
 
     import gtsam
@@ -347,7 +348,8 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
         reports = WheelSpeeds(np.array([fusion.clock - 0.1, fusion.clock]),
                               np.array([[last + 0.3, last + 0.3], [last, last]]), 1.6, 0.31, (-1.35, 0.0, -1.8))
         factor = fusion._wheel_factor(1, reports)
-    tilt = Rotation.from_euler("y", -dive).as_matrix()  # a nose-up pitch is a negative turn about y
+    lean = math.radians(settings.roll_gradient) * speed * rate / GRAVITY  # outward: left side up in a left bend
+    tilt = Rotation.from_euler("yx", [-dive, lean]).as_matrix()  # a nose-up pitch is a negative turn about y
     axle = np.array([-1.35, 0.0, -1.8])
     road = np.array([speed, 0.0, 0.0])  # the rear axle's velocity, road axes: along it
     lidar_in_road = road - np.cross([0.0, 0.0, rate], tilt @ axle)  # the LIDAR's, road axes (the yaw's lever)
@@ -360,6 +362,50 @@ def test_the_wheel_factor_holds_a_braking_car_whose_body_dives_as_the_gradient_s
     climbing = gtsam.Values(values)
     climbing.update(V(1), lidar_in_road + np.array([0.0, 0.0, 0.2]))
     assert abs(factor.unwhitenedError(climbing)[2] / sigmas[2]) > 2.0
+
+
+def test_in_a_bend_the_wheel_factor_expects_the_rolled_lidars_axes_to_see_the_car_move_a_little_down():
+    """A car in a steady left bend at 8 m/s and 0.4 rad/s (0.33 g), its body rolled outward by
+    the graph's roll gradient: the point between the axles moves towards the bend's inside at
+    the yaw rate times its distance ahead of the rear axle while the LIDAR's up axis leans
+    towards the outside, so in the LIDAR's axes the car's level motion has a part down. The
+    velocity that keeps the rear axle rolling along the road and the pitch centre at its height
+    is the factor's zero; read as level in the LIDAR's axes (the factor before the roll, which
+    in a 15 m lane change set a pitch the road turned into 0.1 % height, (g)), it is not."""
+    import math
+
+    import gtsam
+    from gtsam.symbol_shorthand import S, V, X
+    from scipy.spatial.transform import Rotation
+
+    from ladfn_sumo.odometry.fusion import GRAVITY, Fusion, GraphSettings
+    from ladfn_sumo.sensor.wheels import WheelSpeeds
+
+    settings = GraphSettings()
+    speed, rate = 8.0, 0.4
+    lean = math.radians(settings.roll_gradient) * speed * rate / GRAVITY  # left side up in a left bend
+    tilt = Rotation.from_euler("x", lean).as_matrix()  # the body in the road's axes
+    spin = np.array([0.0, 0.0, rate])  # road axes
+    fusion = Fusion(settings)
+    fusion.rate = tilt.T @ spin  # the gyro's, the LIDAR's axes
+    fusion.clock = 1.0
+    reports = WheelSpeeds(np.array([0.9, 1.0]), np.array([[speed, speed], [speed, speed]]), 1.6, 0.31,
+                          (-1.35, 0.0, -1.8))
+    factor = fusion._wheel_factor(1, reports)
+    axle = np.array([-1.35, 0.0, -1.8])  # the rear axle from the LIDAR, the LIDAR's axes
+    centre = axle + np.array([settings.pitch_centre_ahead, 0.0, 0.0])
+    lidar = np.array([speed, 0.0, 0.0]) - np.cross(spin, tilt @ axle)  # the rear axle rolls along the road
+    moved = tilt.T @ (lidar + np.cross(spin, tilt @ centre))  # the pitch centre's velocity, the LIDAR's axes
+    assert abs((tilt @ moved)[2]) < 1e-12 and moved[2] < -0.005  # level on the road, down in the LIDAR's axes
+    values = gtsam.Values()
+    values.insert(X(1), gtsam.Pose3(gtsam.Rot3(tilt), np.zeros(3)))
+    values.insert(V(1), lidar)
+    values.insert(S(0), 1.0)
+    sigmas = factor.noiseModel().sigmas()
+    assert np.all(np.abs(factor.unwhitenedError(values) / sigmas) < 0.1), factor.unwhitenedError(values) / sigmas
+    level = gtsam.Values(values)  # the LIDAR's velocity with no part down its own up axis at the pitch centre
+    level.update(V(1), lidar - tilt @ np.array([0.0, 0.0, moved[2]]))
+    assert abs(factor.unwhitenedError(level)[2] / sigmas[2]) > 0.4
 
 
 def test_the_wheel_factors_body_pitch_follows_a_damped_pitch_mode_after_a_step_of_acceleration():
