@@ -139,6 +139,7 @@ odometry:
       rear_slip_gradient: 3.0
       vertical_noise: 0.02
       pitch_gradient: 1.5
+      roll_gradient: 4.0
       pitch_frequency: 1.3
       pitch_damping: 0.3
       slip_stiffness: 15.0
