@@ -80,7 +80,7 @@ def main() -> None:
               f"{wall:.1f} s wall, real-time factor {simulated / wall:.2f}x" + (f"; a sweep: {work}" if work else ""))
     print("\n| stage | " + " | ".join(f"{name}: median / p90 / mean ms, share" for name in runs) + " |")
     print("|---|" + "---|" * len(runs))
-    shown = [s for s in STAGES if s != "graph" or any("graph" in ticks for ticks, *_ in runs.values())]  # the fused loam
+    shown = [s for s in STAGES if s != "graph" or any("graph" in ticks for ticks, *_ in runs.values())]  # the graph
     for stage in shown + ["other", "tick"]:
         cells = []
         for ticks, _, _, n, _ in runs.values():

@@ -86,5 +86,6 @@ def test_the_wheel_speeds_change_nothing_the_car_does_but_through_the_graph_that
         run_main([str(tiny_scene), "--out", str(tmp_path / f"off_{estimator}"), "--quiet", "--odometry", estimator,
                   "--config", str(off)])
     assert (tmp_path / "on_loam" / "est.tum").read_bytes() != (tmp_path / "off_loam" / "est.tum").read_bytes()
+    on, off = tmp_path / "on_loam-filter", tmp_path / "off_loam-filter"
     for name in ("gt.tum", "est.tum", "trace.csv"):
-        assert (tmp_path / "on_loam-filter" / name).read_bytes() == (tmp_path / "off_loam-filter" / name).read_bytes(), name
+        assert (on / name).read_bytes() == (off / name).read_bytes(), name
