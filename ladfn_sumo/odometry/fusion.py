@@ -25,10 +25,18 @@ iterated filter's update (FAST-LIO: Xu & Zhang, RA-L 2021), so that where the ro
 nothing (a bare road's along-track) the solution stays with the prediction instead of
 sliding to whatever a few rows say — and the graph gets the rows' cost alone (their
 gradient there says what the prior held against them), the prediction not counted twice.
-The odometry frame is the first sweep's end; gravity in it is the mean specific force at
-standstill (the pre-roll), turned to that instant by the gyro — an accelerometer's constant
-bias at standstill is part of that reference, and the graph's accelerometer bias starts at
-zero.
+The odometry frame is the first sweep's end. Its tilt from gravity is not known: at
+standstill (the pre-roll) the accelerometer reads gravity in the IMU's axes plus its bias, and
+a tilt of b/g and a horizontal bias b read the same. The graph's states live in a frame level
+by that reading (gravity along the mean specific force at standstill, turned to the first
+sweep's end by the gyro); the first state's roll and pitch in it are unknowns beside the bias,
+tied by the standstill's reading (``_standstill_factor``), each with its prior (the bias the
+datasheet's turn-on class). On a straight road the two stay confused and the estimate is as
+if the bias were zero; once the car turns, a bias fixed in the car's axes and a tilt fixed in
+the world's part, and the graph tells them apart — where a gravity taken as exact would hold
+the bias as a tilt that the bend turns under the car, and the map turns into height (the bare
+bend (k)). What the graph returns is each state relative to the first (the odometry frame's
+own poses), from the states' current estimates; the registration's rows tie the two.
 """
 
 from __future__ import annotations
@@ -63,6 +71,9 @@ class GraphSettings(BaseModel):
     accel_bias_walk: float = Field(0.05e-3, ge=0.0)  # [g] reached in BIAS_TIME
     gyro_bias_prior: float = Field(0.02, gt=0.0)  # [deg/s] 1 sigma about the mean rate at standstill
     accel_bias_prior: float = Field(0.01, gt=0.0)  # [g] 1 sigma (the zero-g level class), about zero
+    # [deg] 1 sigma of the first state's roll and pitch from the standstill's level: the road's grade and cross-fall
+    # (to 2-6 %) and the mount's (the standstill's reading then ties them to the accelerometer's bias)
+    tilt_prior: float = Field(3.0, gt=0.0)
     # The wheels: the effective radius is off by 0.3-1 % and unknown (sensor/wheels.py), the tone ring quantises
     wheel_scale_prior: float = Field(0.01, gt=0.0)  # 1 sigma of the wheels' scale (the effective radius's error)
     wheel_speed_noise: float = Field(0.002, ge=0.0)  # 1 sigma, a share of the speed (a tooth's pitch error)
@@ -135,7 +146,8 @@ class Fusion:
         self.isam = gtsam.ISAM2(parameters)
         self.k = -1  # the last state's index
         self.params: gtsam.PreintegrationCombinedParams | None = None
-        self.pose, self.velocity = gtsam.Pose3(), np.zeros(3)
+        self.pose, self.velocity = gtsam.Pose3(), np.zeros(3)  # the last state's, in the level frame
+        self.origin = gtsam.Pose3()  # the first state's, in the level frame: the odometry frame
         self.bias = gtsam.imuBias.ConstantBias()
         self.pim: gtsam.PreintegratedCombinedMeasurements | None = None
         self.predicted: gtsam.NavState | None = None
@@ -153,7 +165,7 @@ class Fusion:
 
     def start(self, imu: ImuSamples, wheels: WheelSpeeds | None) -> None:
         """The first state (the odometry frame's origin) from the first sweep's samples: the
-        gyro's bias and gravity from those at standstill."""
+        gyro's bias and the level frame from those at standstill."""
         s = self.settings
         self.extrinsic = imu.extrinsic
         standing = bool(imu.rest.any())
@@ -167,26 +179,25 @@ class Fusion:
             for rate, dt in zip(imu.gyro[moving] - gyro_bias, steps):
                 turn = turn.compose(gtsam.Rot3.Expmap(rate * dt))
             up = turn.matrix().T @ up
-        up = imu.extrinsic[:3, :3] @ up  # LIDAR axes: the odometry frame's at its origin
-        self.params = self._parameters(-up)
+        self.params = self._parameters(-imu.extrinsic[:3, :3] @ up)  # gravity along the reading, LIDAR axes
         self.bias = gtsam.imuBias.ConstantBias(np.zeros(3), gyro_bias)
         self.clock = float(imu.time[-1])
         self.resting = bool(imu.rest[-1])
         self.k = 0
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-        graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Isotropic.Sigma(6, 1e-4)))
+        # the origin's place and heading are the odometry frame's (a gauge); its roll and pitch in the level frame
+        # are unknown where the car stood: the standstill's reading ties them to the accelerometer's bias. Without a
+        # standstill (a start at speed) the reading is a moving car's and the level is taken as it is.
+        tilt = math.radians(s.tilt_prior) if standing else 1e-4
+        pose_sigmas = np.r_[tilt, tilt, [1e-4] * 4]
+        graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Diagonal.Sigmas(pose_sigmas)))
         graph.add(gtsam.PriorFactorVector(V(0), np.zeros(3), gtsam.noiseModel.Isotropic.Sigma(3, 1.0)))
-        # gravity is the standstill's mean specific force, the accelerometer's bias in it: relative to that
-        # reference the bias at the start is zero but for the mean's own noise (the datasheet's density over the
-        # standstill's length: a standing car does not vibrate) — left at the turn-on class, a start ramp's
-        # unmodelled scale-factor error reads as a bias, which a straight road then holds as a pitch that the map
-        # turns into height
-        accel_prior = s.accel_bias_prior * GRAVITY  # [m/s^2] the turn-on class
-        if standing:  # without a standstill (a start at speed) the reference is a moving car's: the class
-            rate = len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9)  # [Hz] the samples'
-            accel_prior = min(accel_prior, s.accel_noise * GRAVITY / math.sqrt(float(rest.sum()) / rate))
-        bias_sigmas = np.r_[[accel_prior] * 3, [math.radians(s.gyro_bias_prior)] * 3]
+        bias_sigmas = np.r_[[s.accel_bias_prior * GRAVITY] * 3, [math.radians(s.gyro_bias_prior)] * 3]
         graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
+        if standing:  # the reading's own noise: the datasheet's density over the standstill's length
+            rate = len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9)  # [Hz] the samples'
+            sigma = s.accel_noise * GRAVITY / math.sqrt(float(rest.sum()) / rate)
+            graph.add(_standstill_factor(X(0), B(0), up, imu.extrinsic[:3, :3], sigma))
         graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
         values.insert(S(0), 1.0)
         self._rate(imu)
@@ -225,7 +236,7 @@ class Fusion:
         self._rate(imu)
         self.resting = bool(imu.rest[-1]) if len(imu.rest) else False
         self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)
-        return self.predicted.pose().matrix()
+        return self.origin.between(self.predicted.pose()).matrix()
 
     @_timed
     def prediction_covariance(self) -> np.ndarray:
@@ -233,10 +244,11 @@ class Fusion:
         translation, odometry frame's axes, about the sensor): the preintegrated samples' own
         and the last velocity's over the interval — what the registration may take as its
         prior, the map being placed with the last states."""
-        rotation = self.pose.rotation().matrix()
+        level = self.origin.rotation().matrix().T  # the level frame's axes to the odometry frame's
+        rotation = level @ self.pose.rotation().matrix()
         own = np.asarray(self.pim.preintMeasCov())  # [rotation, position, velocity, biases], the last state's axes
         interval = float(self.pim.deltaTij())
-        velocity = self.isam.marginalCovariance(V(self.k))
+        velocity = level @ self.isam.marginalCovariance(V(self.k)) @ level.T
         out = np.zeros((6, 6))
         out[:3, :3] = rotation @ own[:3, :3] @ rotation.T
         out[3:, 3:] = rotation @ own[3:6, 3:6] @ rotation.T + interval**2 * velocity
@@ -253,21 +265,28 @@ class Fusion:
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
         graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
         if registered is not None and information is not None:
-            graph.add(rows_factor(X(k), registered, information, gradient))  # scan-to-map: LIO-SAM's
+            graph.add(rows_factor(X(0), X(k), registered, information, gradient))  # scan-to-map: LIO-SAM's
         if wheels is not None and len(wheels.time):
             graph.add(self._wheel_factor(k, wheels))
         values.insert(X(k), self.predicted.pose())
         values.insert(V(k), self.predicted.velocity())
         values.insert(B(k), self.bias)
         self._solve(graph, values)
-        return self.pose.matrix()
+        return self.origin.between(self.pose).matrix()
 
     @_timed
     def covariance(self) -> np.ndarray:
-        """6x6 marginal covariance of the last pose: a rotation and a translation in the
-        odometry frame's axes, about the sensor."""
-        turn = np.kron(np.eye(2), self.pose.rotation().matrix())
-        return turn @ self.isam.marginalCovariance(X(self.k)) @ turn.T
+        """6x6 covariance of the last pose in the odometry frame (relative to the first
+        state's, from the two's joint marginal): a rotation and a translation in its axes,
+        about the sensor."""
+        if self.k == 0:
+            return np.zeros((6, 6))
+        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector([X(0), X(self.k)]))
+        blocks = [[joint.at(X(a), X(b)) for b in (0, self.k)] for a in (0, self.k)]
+        relative = self.origin.between(self.pose)
+        local = np.hstack([-relative.inverse().AdjointMap(), np.eye(6)])  # d(between)/d(X(0), X(k))
+        turn = np.kron(np.eye(2), relative.rotation().matrix())
+        return turn @ local @ np.block(blocks) @ local.T @ turn.T
 
     def increment_covariance(self) -> np.ndarray:
         """6x6 covariance of the last sweep's motion, X(k-1)^-1 X(k) (a rotation and a
@@ -286,6 +305,7 @@ class Fusion:
         self.pose = self.isam.calculateEstimatePose3(X(k))
         self.velocity = np.asarray(self.isam.calculateEstimateVector(V(k)))
         self.bias = self.isam.calculateEstimateConstantBias(B(k))
+        self.origin = self.isam.calculateEstimatePose3(X(0))
 
     def _rate(self, imu: ImuSamples) -> None:
         """The LIDAR's angular velocity at the samples' end (its axes), the bias taken out."""
@@ -366,28 +386,55 @@ class Fusion:
         return gtsam.CustomFactor(noise, [X(k), V(k), S(0)], error)
 
 
-def rows_factor(key: int, registered: np.ndarray, information: np.ndarray, gradient: np.ndarray) -> gtsam.CustomFactor:
-    """The registration's rows' cost about the pose they were solved at (4x4), linearised:
-    0.5 |A d - b|^2, A^T A the information and -A^T b the gradient (6x6 and 6 over a rotation
-    about the sensor and a translation, the odometry frame's axes, as the registration's
-    coordinates), d the pose's offset from the registered one in those coordinates (the
-    rotation's log and the translation apart: a metre along the road moves no other
-    coordinate) — a Gaussian whose mean is where the rows alone would put the pose, finite or
-    not: a direction no row pins carries no weight."""
+def _standstill_factor(origin: int, bias: int, reading: np.ndarray, extrinsic: np.ndarray,
+                       sigma: float) -> gtsam.CustomFactor:
+    """The accelerometer's mean reading at standstill (IMU axes, at the first state's instant):
+    gravity's reaction turned into the IMU's axes by the first state's attitude in the level
+    frame, plus the bias — a tilt and a horizontal bias read the same, and the factor holds
+    only their sum; ``extrinsic`` turns IMU axes to the LIDAR's (the state's)."""
+    up = extrinsic @ reading  # the level frame's up, scaled: gravity's reaction (the graph's gravity is -up)
+
+    def error(factor, values, jacobians):
+        keys = factor.keys()
+        attitude = values.atPose3(keys[0]).rotation().matrix()
+        seen = attitude.T @ up  # the LIDAR's axes
+        if jacobians is not None:  # a turn w of the pose's own axes: R^T up -> R^T up + [R^T up]x w
+            jacobians[0] = np.hstack([extrinsic.T @ _skew(seen), np.zeros((3, 3))])
+            jacobians[1] = np.hstack([np.eye(3), np.zeros((3, 3))])
+        return extrinsic.T @ seen + values.atConstantBias(keys[1]).accelerometer() - reading
+
+    return gtsam.CustomFactor(gtsam.noiseModel.Isotropic.Sigma(3, sigma), [origin, bias], error)
+
+
+def rows_factor(origin: int, key: int, registered: np.ndarray, information: np.ndarray,
+                gradient: np.ndarray) -> gtsam.CustomFactor:
+    """The registration's rows' cost about the pose they were solved at (4x4, in the odometry
+    frame: the state ``key`` relative to the first, ``origin``), linearised: 0.5 |A d - b|^2,
+    A^T A the information and -A^T b the gradient (6x6 and 6 over a rotation about the sensor
+    and a translation, the odometry frame's axes, as the registration's coordinates), d the
+    pose's offset from the registered one in those coordinates (the rotation's log and the
+    translation apart: a metre along the road moves no other coordinate) — a Gaussian whose
+    mean is where the rows alone would put the pose, finite or not: a direction no row pins
+    carries no weight."""
     local = information + np.eye(6) * NO_WORD
     root = np.linalg.cholesky(0.5 * (local + local.T)).T  # upper: root^T root = information
     pull = np.linalg.solve(root.T, gradient)
     rotation, position = registered[:3, :3].copy(), registered[:3, 3].copy()
 
     def error(factor, values, jacobians):
-        pose = values.atPose3(factor.keys()[0])
-        turned = pose.rotation().matrix()
-        offset = np.r_[gtsam.Rot3.Logmap(gtsam.Rot3(turned @ rotation.T)), pose.translation() - position]
-        if jacobians is not None:  # a step (w, v) of the pose's own axes: w turned by its rotation, v too
-            jacobians[0] = root @ np.kron(np.eye(2), turned)
+        keys = factor.keys()
+        first = values.atPose3(keys[0])
+        pose = first.between(values.atPose3(keys[1]))  # in the odometry frame
+        turned, moved = pose.rotation().matrix(), pose.translation()
+        offset = np.r_[gtsam.Rot3.Logmap(gtsam.Rot3(turned @ rotation.T)), moved - position]
+        if jacobians is not None:
+            # a step (w, v) of the state's own axes: w turned by its rotation, v too; one of the first state's
+            # turns the odometry frame against the pose (-w, and the place about it) and moves it (-v)
+            jacobians[0] = root @ np.block([[-np.eye(3), np.zeros((3, 3))], [_skew(moved), -np.eye(3)]])
+            jacobians[1] = root @ np.kron(np.eye(2), turned)
         return root @ offset + pull
 
-    return gtsam.CustomFactor(gtsam.noiseModel.Unit.Create(6), [key], error)
+    return gtsam.CustomFactor(gtsam.noiseModel.Unit.Create(6), [origin, key], error)
 
 
 def _expm2(a: np.ndarray) -> np.ndarray:

@@ -175,3 +175,24 @@ def test_a_motions_nees_is_its_error_over_its_own_covariance_and_the_share_insid
     assert increment_nees(gt, est, np.diag(sigmas**2)) == pytest.approx(1.0**2 + 1.0**2, rel=1e-6)
     run = OpenLoopRun(gt, est, np.zeros(2), 0, nees=np.array([np.nan, 1.0, 12.0, 13.0, 2.0]))
     assert run.summary()["nees_inside_pct"] == 75.0  # 12.59 is chi-square's 95 % bound for 6: 1, 12, 2 inside of 4
+
+
+def test_on_a_bare_bend_the_graph_tells_the_accelerometers_bias_from_a_tilt_and_keeps_the_height():
+    """The calibration's bare bend (k): 50 m straight, then 90 deg left at 60 m radius, only
+    road and kerbs. At standstill a horizontal accelerometer bias and a tilt read the same; a
+    graph that takes the reading as level (the first state's tilt pinned) holds the bias as a
+    tilt, which the bend turns under the car, and the ground map turns that into height. With
+    the tilt an unknown beside the bias, tied by the standstill, the bend tells them apart:
+    on the same sweeps the height stays within the estimator issue's 0.1 % of the run."""
+    from ladfn_sumo.experiments.calibration import record_open_loop, replay
+    from ladfn_sumo.odometry.names import estimator_settings
+    from ladfn_sumo.sensor.body import BodyConfig
+    from ladfn_sumo.sensor.imu import ImuConfig
+    from ladfn_sumo.sensor.wheels import WheelConfig
+
+    recording = record_open_loop(CALIBRATION / "bare_bend.sumocfg", lateral=0.0, seed=1, body=BodyConfig(),
+                                 imu=ImuConfig(), wheels=WheelConfig(), world=WorldConfig(dressing="never"))
+    level = replay(recording, OdometryConfig(**estimator_settings("loam"))).summary()
+    pinned = replay(recording, OdometryConfig(**estimator_settings("loam", loam={"graph": {"tilt_prior": 1e-4}})))
+    assert level["z_pct"] < 0.05
+    assert pinned.summary()["z_pct"] > 0.1  # the mechanism: the same sweeps with the tilt taken as level

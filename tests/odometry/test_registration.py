@@ -535,8 +535,9 @@ def test_the_graphs_factor_of_the_rows_is_their_cost_linearised_wherever_it_was_
     """The rows' factor (``fusion.rows_factor``) built at two different poses from the same
     quadratic cost (the information pinning y and yaw only, the gradient what the cost has
     there) gives the same error about them (to first order: GTSAM's tangent couples a turn
-    with the translation): its mean is the rows' own, not the pose it was handed; and beside
-    a prior it moves only the directions the rows pin."""
+    with the translation): its mean is the rows' own, not the pose it was handed; beside a
+    prior it moves only the directions the rows pin; and it sees the pose relative to the
+    first state's (the odometry frame), whatever the two's place in the level frame."""
     import gtsam
     from gtsam.symbol_shorthand import X
 
@@ -551,25 +552,77 @@ def test_the_graphs_factor_of_the_rows_is_their_cost_linearised_wherever_it_was_
         offset = np.r_[0.0, 0.0, yaw, x, y, 0.0] - minimum
         return pose, information @ offset  # small angles: the tangent about the sensor, world axes
 
-    factors = [rows_factor(X(0), at(*where)[0].matrix(), information, at(*where)[1])
+    factors = [rows_factor(X(0), X(1), at(*where)[0].matrix(), information, at(*where)[1])
                for where in ((0.0, 0.0, 0.0), (0.05, -0.18, 0.008))]
+    level = gtsam.Pose3(gtsam.Rot3.Ypr(0.0, 0.02, -0.03), np.zeros(3))  # the first state tilted in the level frame
     for probe in ((0.02, -0.19, 0.009), (-0.03, -0.22, 0.012), (0.0, -0.2, 0.01)):
-        values = gtsam.Values()
-        values.insert(X(0), at(*probe)[0])
+        values, tilted = gtsam.Values(), gtsam.Values()
+        values.insert(X(0), gtsam.Pose3())
+        values.insert(X(1), at(*probe)[0])
+        tilted.insert(X(0), level)
+        tilted.insert(X(1), level.compose(at(*probe)[0]))
         errors = [f.error(values) for f in factors]
         assert errors[0] == pytest.approx(errors[1], rel=0.03, abs=1e-3)  # of 50 at the one
         assert errors[0] == pytest.approx(0.5 * at(*probe)[1] @ np.linalg.pinv(information) @ at(*probe)[1],
                                           rel=0.03, abs=1e-3)  # the cost itself
+        assert factors[0].error(tilted) == pytest.approx(errors[0], rel=1e-9)
     graph = gtsam.NonlinearFactorGraph()
     graph.add(factors[1])
-    graph.add(gtsam.PriorFactorPose3(X(0), gtsam.Pose3(gtsam.Rot3(), np.array([3.0, 0.0, 0.0])),
+    graph.add(gtsam.PriorFactorPose3(X(0), level, gtsam.noiseModel.Isotropic.Sigma(6, 1e-6)))
+    graph.add(gtsam.PriorFactorPose3(X(1), level.compose(gtsam.Pose3(gtsam.Rot3(), np.array([3.0, 0.0, 0.0]))),
                                      gtsam.noiseModel.Isotropic.Sigma(6, 1.0)))
     start = gtsam.Values()
-    start.insert(X(0), gtsam.Pose3())
-    solved = gtsam.LevenbergMarquardtOptimizer(graph, start).optimize().atPose3(X(0))
-    assert solved.x() == pytest.approx(3.0, abs=1e-3)  # along x the prior's word: no row pins it
-    assert solved.y() == pytest.approx(-0.2 * 2500.0 / 2501.0, abs=1e-3)  # y: the rows' (2500 against 1)
-    assert solved.rotation().yaw() == pytest.approx(0.01 * 400.0 / 401.0, abs=1e-4)
+    start.insert(X(0), level)
+    start.insert(X(1), level)
+    solved = gtsam.LevenbergMarquardtOptimizer(graph, start).optimize()
+    relative = solved.atPose3(X(0)).between(solved.atPose3(X(1)))
+    assert relative.x() == pytest.approx(3.0, abs=1e-3)  # along x the prior's word: no row pins it
+    assert relative.y() == pytest.approx(-0.2 * 2500.0 / 2501.0, abs=1e-3)  # y: the rows' (2500 against 1)
+    assert relative.rotation().yaw() == pytest.approx(0.01 * 400.0 / 401.0, abs=1e-4)
+
+
+def test_the_graphs_own_factors_jacobians_are_their_errors_derivatives():
+    """The rows' factor and the standstill's (hand-written CustomFactors) linearise as their
+    errors change under a small step of each variable (central differences on GTSAM's own
+    retraction), the rows' about a pose a sweep's correction from their solution (their
+    Jacobian leaves out the rotation's second-order terms): a wrong sign or axis there would
+    pull the graph the wrong way only slowly."""
+    import gtsam
+    from gtsam.symbol_shorthand import B, X
+
+    from ladfn_sumo.odometry.fusion import _standstill_factor, rows_factor
+
+    rng = np.random.default_rng(5)
+    information = rng.normal(size=(6, 6))
+    information = information @ information.T + np.eye(6)
+    registered = gtsam.Pose3(gtsam.Rot3.Ypr(0.3, 0.01, -0.02), np.array([4.0, -1.0, 0.1])).matrix()
+    extrinsic = gtsam.Rot3.Ypr(0.05, -0.02, 0.03).matrix()
+    factors = [rows_factor(X(0), X(1), registered, information, rng.normal(size=6)),
+               _standstill_factor(X(0), B(0), np.array([0.1, -0.2, 9.8]), extrinsic, 0.01)]
+    values = gtsam.Values()
+    values.insert(X(0), gtsam.Pose3(gtsam.Rot3.Ypr(0.0, 0.02, -0.01), np.array([0.01, 0.0, 0.0])))
+    near = gtsam.Pose3(gtsam.Rot3.Ypr(0.004, -0.003, 0.002), np.array([0.02, -0.01, 0.01]))  # about a sweep's
+    values.insert(X(1), values.atPose3(X(0)).compose(gtsam.Pose3(registered)).compose(near))
+    values.insert(B(0), gtsam.imuBias.ConstantBias(np.array([0.05, -0.03, 0.01]), np.zeros(3)))
+    for factor in factors:
+        linear = factor.linearize(values)
+        jacobian, _ = linear.jacobian()
+        columns = []
+        for key in factor.keys():
+            for axis in range(6):  # a pose's tangent and a bias's (accelerometer, gyro) are both six
+                step = np.zeros(6)
+                step[axis] = 1e-6
+                ends = []
+                for sign in (1.0, -1.0):
+                    moved = gtsam.Values(values)
+                    if key == B(0):
+                        moved.update(key, values.atConstantBias(key).retract(sign * step))
+                    else:
+                        moved.update(key, values.atPose3(key).retract(sign * step))
+                    ends.append(factor.unwhitenedError(moved))
+                columns.append((ends[0] - ends[1]) / 2e-6)
+        whitened = factor.noiseModel().Whiten(np.column_stack(columns))
+        assert jacobian == pytest.approx(whitened, abs=2e-3 * np.abs(whitened).max())
 
 
 def test_each_layers_rows_are_weighted_by_their_own_spread_and_a_handful_by_none():
