@@ -6,7 +6,8 @@ it (LIO-SAM: Shan et al., IROS 2020): one GTSAM factor graph, solved incremental
   IMU's gyro and accelerometer biases;
 - the IMU's samples between two sweeps, preintegrated on the manifold (Forster et al., IEEE
   T-RO 2017; ``CombinedImuFactor``, the biases a random walk) with the IMU's pose in the
-  LIDAR frame (the lever arm's centripetal terms are GTSAM's);
+  LIDAR frame (the lever arm's centripetal terms are GTSAM's, its angular acceleration's
+  ours: ``predict``);
 - the rear wheels' speed at the sweep's end: the rear axle's velocity in the car's axes
   (the LIDAR's, turned by the gyro's rate to the axle), forward the two wheels' mean over
   the wheels' scale (one unknown of the run: the effective radius's error, which the graph
@@ -153,6 +154,7 @@ class Fusion:
         self.predicted: gtsam.NavState | None = None
         self.clock = 0.0  # [s] the last state's time
         self.rate = np.zeros(3)  # [rad/s] the LIDAR's angular velocity at the last sample, its axes (bias taken out)
+        self.gyro = np.zeros(3)  # [rad/s] the gyro's last sample (IMU axes), raw
         self.extrinsic = np.eye(4)
         self.resting = False  # the last sample's standstill flag (the car's: its wheels stopped)
         self.body_pitch = (0.0, 0.0)  # [rad, rad/s] the body's pitch mode at pitch_clock (the wheels' model of it)
@@ -182,6 +184,7 @@ class Fusion:
         self.params = self._parameters(-imu.extrinsic[:3, :3] @ up)  # gravity along the reading, LIDAR axes
         self.bias = gtsam.imuBias.ConstantBias(np.zeros(3), gyro_bias)
         self.clock = float(imu.time[-1])
+        self.gyro = np.asarray(imu.gyro[-1], dtype=float)
         self.resting = bool(imu.rest[-1])
         self.k = 0
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
@@ -225,14 +228,27 @@ class Fusion:
 
     @_timed
     def predict(self, imu: ImuSamples) -> np.ndarray:
-        """The next sweep's end pose (4x4) as the last state moved by this sweep's samples."""
+        """The next sweep's end pose (4x4) as the last state moved by this sweep's samples.
+
+        GTSAM moves the IMU's specific force to the state's origin (the LIDAR) with the
+        lever arm's centripetal term only (``correctMeasurementsBySensorPose``: the body frame
+        is taken for the centre of rotation); the arm's tangential term, the angular
+        acceleration across it, is taken out here, the acceleration the gyro's change between
+        samples (its bias cancels; the differences telescope, so over a sweep the velocity's
+        correction is the rate's change across the arm). A car's body rolls into a lane change
+        at up to 3 rad/s^2 (the body model's 1.6 Hz roll mode), and across the 1.3 m between
+        a console's IMU and a roof's LIDAR that is 4 m/s^2 sideways: left in, the LIDAR's
+        predicted motion was off by a third of a m/s and 2 cm a sweep (the lane change (g))."""
         self.pim = gtsam.PreintegratedCombinedMeasurements(self.params, self.bias)
-        clock = self.clock
+        clock, last = self.clock, self.gyro
+        arm = self.extrinsic[:3, :3].T @ self.extrinsic[:3, 3]  # [m] the IMU's place from the LIDAR, IMU axes
         for t, accel, gyro in zip(imu.time, imu.accel, imu.gyro):
             if t > clock:
-                self.pim.integrateMeasurement(accel, gyro, float(t - clock))
-                clock = float(t)
-        self.clock = clock
+                span = float(t - clock)
+                tangential = np.cross((gyro - last) / span, arm)  # of the IMU's point about the LIDAR's
+                self.pim.integrateMeasurement(accel - tangential, gyro, span)
+                clock, last = float(t), gyro
+        self.clock, self.gyro = clock, np.asarray(last, dtype=float)
         self._rate(imu)
         self.resting = bool(imu.rest[-1]) if len(imu.rest) else False
         self.predicted = self.pim.predict(gtsam.NavState(self.pose, self.velocity), self.bias)

@@ -661,3 +661,36 @@ def test_the_pitch_modes_closed_form_exponential_is_scipys():
         for span in (0.0, 0.01, 0.1, 1.0, 10.0):
             a = np.array([[0.0, 1.0], [-omega**2, -2.0 * damping * omega]]) * span
             assert np.allclose(_expm2(a), expm(a), rtol=1e-12, atol=1e-14)
+
+
+def test_the_graphs_prediction_moves_the_imus_reading_to_the_lidar_across_an_angular_acceleration():
+    """The body rolls up about the LIDAR's own point (which stays still) at 2.8 rad/s^2, as a
+    car's body into a sharp lane change, the IMU 1.3 m below it reading the arm's tangential
+    and centripetal accelerations and gravity: the graph's prediction over the 0.1 s keeps the
+    LIDAR where it stood and turns it by the roll. GTSAM's own lever-arm correction has the
+    centripetal term alone (``Fusion.predict``): without the tangential one the same samples
+    move the LIDAR 18 mm sideways."""
+    import gtsam
+
+    from ladfn_sumo.odometry.fusion import GRAVITY, Fusion, GraphSettings
+    from ladfn_sumo.sensor.imu import ImuSamples
+
+    rate, alpha = 200.0, 2.8
+    arm = np.array([0.0, 0.0, -1.3])
+    extrinsic = np.eye(4)
+    extrinsic[:3, 3] = arm
+    standing = np.arange(-199, 1) / rate
+    fusion = Fusion(GraphSettings())
+    fusion.start(ImuSamples(standing, np.zeros((200, 3)), np.tile([0.0, 0.0, GRAVITY], (200, 1)),
+                            np.ones(200, dtype=bool), extrinsic), None)
+    times = np.arange(1, 21) / rate
+    gyro, accel = [], []
+    for t in times:
+        spin, turn = np.array([alpha * t, 0.0, 0.0]), gtsam.Rot3.Rx(0.5 * alpha * t * t).matrix()
+        gyro.append(spin)
+        accel.append(np.cross([alpha, 0.0, 0.0], arm) + np.cross(spin, np.cross(spin, arm)) + turn.T @ [0, 0, GRAVITY])
+    predicted = fusion.predict(ImuSamples(times, np.array(gyro), np.array(accel), np.zeros(20, dtype=bool),
+                                          extrinsic))
+    assert np.linalg.norm(predicted[:3, 3]) < 1e-3  # [m] (18 mm without the tangential term)
+    roll = gtsam.Rot3(predicted[:3, :3]).roll()
+    assert roll == pytest.approx(np.sum(gyro, axis=0)[0] / rate, rel=1e-6)  # each sample's rate over its interval
