@@ -64,10 +64,13 @@ class GraphSettings(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     # The IMU (ASM330LHH datasheet, as sensor/imu.py): noise densities, scaled for what preintegration does not
-    # model (the scale-factor errors, 1 %, the sprung body's vibration between samples)
+    # model (the scale-factor errors, 1 %, the sprung body's vibration between samples). The scale is the
+    # calibration's: 10 before the lever arm's tangential term was taken out (``predict``), which then left the
+    # straight stretches' motions inside their 95 % bound 99-100 % of the time (under-confident); 6 puts replays of
+    # (a) and (h) at 97 % and keeps the bend (k) at 93 (the sharp lane change (g) 90 -> 88)
     gyro_noise: float = Field(0.005, gt=0.0)  # [deg/s/sqrt(Hz)]
     accel_noise: float = Field(70e-6, gt=0.0)  # [g/sqrt(Hz)]
-    noise_scale: float = Field(10.0, ge=1.0)  # the densities the graph takes: the datasheet's times this
+    noise_scale: float = Field(6.0, ge=1.0)  # the densities the graph takes: the datasheet's times this
     gyro_bias_walk: float = Field(3.0, ge=0.0)  # [deg/h] reached in BIAS_TIME (sensor/imu.py's class figure)
     accel_bias_walk: float = Field(0.05e-3, ge=0.0)  # [g] reached in BIAS_TIME
     gyro_bias_prior: float = Field(0.02, gt=0.0)  # [deg/s] 1 sigma about the mean rate at standstill
@@ -121,6 +124,17 @@ WALK_FLOOR = (1e-5, 1e-4)
 # [m/s] the forward sigma of a reading of 0 while the car moves (no two edges yet at a start): the wheels say nothing
 NO_WHEEL_WORD = 1.0
 NO_WORD = 1e-6  # information [1/m^2, 1/rad^2] a registration gives a direction no row pins: none, numerically
+# iSAM2 relinearises a variable whose estimate moved this far from where its factors were linearised [rad, m, m/s,
+# ...]: LIO-SAM's 0.1 — where a turn or a lane change tells the bias from the tilt, the smoother moves every past
+# state by a few hundredths, and at 0.01 relinearising them all tripled the graph's time there (the estimate the
+# same to the printed digit); the first state, which every registration's factor holds, by its own: its factors'
+# Jacobians grow with the distance from it, and its tilt moves by hundredths of a radian in a run
+RELINEARISE, RELINEARISE_ORIGIN = 0.1, 0.01
+
+
+def _pose(k: int) -> int:
+    """State ``k``'s pose key: the first state's under its own symbol (``RELINEARISE_ORIGIN``)."""
+    return gtsam.symbol("o", 0) if k == 0 else X(k)
 
 
 def _timed(method):
@@ -143,7 +157,11 @@ class Fusion:
     def __init__(self, settings: GraphSettings) -> None:
         self.settings = settings
         parameters = gtsam.ISAM2Params()
-        parameters.setRelinearizeThreshold(0.01)
+        thresholds = gtsam.ISAM2ThresholdMap()
+        for symbol, size in (("x", 6), ("v", 3), ("b", 6), ("s", 1)):
+            thresholds.insert((symbol, np.full(size, RELINEARISE)))
+        thresholds.insert(("o", np.full(6, RELINEARISE_ORIGIN)))
+        parameters.setRelinearizeThreshold(thresholds)
         self.isam = gtsam.ISAM2(parameters)
         self.k = -1  # the last state's index
         self.params: gtsam.PreintegrationCombinedParams | None = None
@@ -193,20 +211,20 @@ class Fusion:
         # standstill (a start at speed) the reading is a moving car's and the level is taken as it is.
         tilt = math.radians(s.tilt_prior) if standing else 1e-4
         pose_sigmas = np.r_[tilt, tilt, [1e-4] * 4]
-        graph.add(gtsam.PriorFactorPose3(X(0), self.pose, gtsam.noiseModel.Diagonal.Sigmas(pose_sigmas)))
+        graph.add(gtsam.PriorFactorPose3(_pose(0), self.pose, gtsam.noiseModel.Diagonal.Sigmas(pose_sigmas)))
         graph.add(gtsam.PriorFactorVector(V(0), np.zeros(3), gtsam.noiseModel.Isotropic.Sigma(3, 1.0)))
         bias_sigmas = np.r_[[s.accel_bias_prior * GRAVITY] * 3, [math.radians(s.gyro_bias_prior)] * 3]
         graph.add(gtsam.PriorFactorConstantBias(B(0), self.bias, gtsam.noiseModel.Diagonal.Sigmas(bias_sigmas)))
         if standing:  # the reading's own noise: the datasheet's density over the standstill's length
             rate = len(imu.time) / max(float(imu.time[-1] - imu.time[0]), 1e-9)  # [Hz] the samples'
             sigma = s.accel_noise * GRAVITY / math.sqrt(float(rest.sum()) / rate)
-            graph.add(_standstill_factor(X(0), B(0), up, imu.extrinsic[:3, :3], sigma))
+            graph.add(_standstill_factor(_pose(0), B(0), up, imu.extrinsic[:3, :3], sigma))
         graph.add(gtsam.PriorFactorDouble(S(0), 1.0, gtsam.noiseModel.Isotropic.Sigma(1, s.wheel_scale_prior)))
         values.insert(S(0), 1.0)
         self._rate(imu)
         if wheels is not None and len(wheels.time):
             graph.add(self._wheel_factor(0, wheels))
-        values.insert(X(0), self.pose)
+        values.insert(_pose(0), self.pose)
         values.insert(V(0), self.velocity)
         values.insert(B(0), self.bias)
         self._solve(graph, values)
@@ -279,9 +297,9 @@ class Fusion:
         (``registration.information`` scaled) — None: the sweep was not registered."""
         k = self.k = self.k + 1
         graph, values = gtsam.NonlinearFactorGraph(), gtsam.Values()
-        graph.add(gtsam.CombinedImuFactor(X(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
+        graph.add(gtsam.CombinedImuFactor(_pose(k - 1), V(k - 1), X(k), V(k), B(k - 1), B(k), self.pim))
         if registered is not None and information is not None:
-            graph.add(rows_factor(X(0), X(k), registered, information, gradient))  # scan-to-map: LIO-SAM's
+            graph.add(rows_factor(_pose(0), X(k), registered, information, gradient))  # scan-to-map: LIO-SAM's
         if wheels is not None and len(wheels.time):
             graph.add(self._wheel_factor(k, wheels))
         values.insert(X(k), self.predicted.pose())
@@ -297,8 +315,9 @@ class Fusion:
         about the sensor."""
         if self.k == 0:
             return np.zeros((6, 6))
-        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector([X(0), X(self.k)]))
-        blocks = [[joint.at(X(a), X(b)) for b in (0, self.k)] for a in (0, self.k)]
+        keys = (_pose(0), X(self.k))
+        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector(keys))
+        blocks = [[joint.at(a, b) for b in keys] for a in keys]
         relative = self.origin.between(self.pose)
         local = np.hstack([-relative.inverse().AdjointMap(), np.eye(6)])  # d(between)/d(X(0), X(k))
         turn = np.kron(np.eye(2), relative.rotation().matrix())
@@ -309,19 +328,20 @@ class Fusion:
         translation in its own axes at the sweep's end: GTSAM's tangent), from the two
         states' joint marginal — what a NEES of the pose increments checks."""
         k = self.k
-        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector([X(k - 1), X(k)]))
-        blocks = [[joint.at(X(a), X(b)) for b in (k - 1, k)] for a in (k - 1, k)]
-        delta = self.isam.calculateEstimatePose3(X(k - 1)).between(self.pose)
+        keys = (_pose(k - 1), X(k))
+        joint = self.isam.jointMarginalCovariance(gtsam.KeyVector(keys))
+        blocks = [[joint.at(a, b) for b in keys] for a in keys]
+        delta = self.isam.calculateEstimatePose3(keys[0]).between(self.pose)
         turn = np.hstack([-delta.inverse().AdjointMap(), np.eye(6)])  # d(between)/d(X(k-1), X(k))
         return turn @ np.block(blocks) @ turn.T
 
     def _solve(self, graph: gtsam.NonlinearFactorGraph, values: gtsam.Values) -> None:
         self.isam.update(graph, values)
         k = self.k
-        self.pose = self.isam.calculateEstimatePose3(X(k))
+        self.pose = self.isam.calculateEstimatePose3(_pose(k))
         self.velocity = np.asarray(self.isam.calculateEstimateVector(V(k)))
         self.bias = self.isam.calculateEstimateConstantBias(B(k))
-        self.origin = self.isam.calculateEstimatePose3(X(0))
+        self.origin = self.isam.calculateEstimatePose3(_pose(0))
 
     def _rate(self, imu: ImuSamples) -> None:
         """The LIDAR's angular velocity at the samples' end (its axes), the bias taken out."""
@@ -399,7 +419,7 @@ class Fusion:
             return scale * (body + spin) - measured
 
         noise = gtsam.noiseModel.Diagonal.Sigmas(np.array([forward, lateral, vertical]))
-        return gtsam.CustomFactor(noise, [X(k), V(k), S(0)], error)
+        return gtsam.CustomFactor(noise, [_pose(k), V(k), S(0)], error)
 
 
 def _standstill_factor(origin: int, bias: int, reading: np.ndarray, extrinsic: np.ndarray,
