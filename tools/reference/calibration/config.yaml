@@ -126,11 +126,12 @@ odometry:
     graph:
       gyro_noise: 0.005
       accel_noise: 7.0e-05
-      noise_scale: 10.0
+      noise_scale: 6.0
       gyro_bias_walk: 3.0
       accel_bias_walk: 5.0e-05
       gyro_bias_prior: 0.02
       accel_bias_prior: 0.01
+      tilt_prior: 3.0
       wheel_scale_prior: 0.01
       wheel_speed_noise: 0.002
       wheel_noise_floor: 0.03
