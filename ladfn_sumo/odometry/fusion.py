@@ -162,6 +162,11 @@ class Fusion:
             thresholds.insert((symbol, np.full(size, RELINEARISE)))
         thresholds.insert(("o", np.full(6, RELINEARISE_ORIGIN)))
         parameters.setRelinearizeThreshold(thresholds)
+        # QR, not Cholesky: every registration's factor holds its state against the first one's tilt across the
+        # distance between them, a lever of hundreds of metres beside the bias's hundredths of a m/s^2, and the
+        # normal equations' conditioning (the square of QR's) ended the paper's longer scenes 35 s in as an
+        # indeterminate system (scenes 4 and 5, every run)
+        parameters.setFactorization("QR")
         self.isam = gtsam.ISAM2(parameters)
         self.k = -1  # the last state's index
         self.params: gtsam.PreintegrationCombinedParams | None = None
