@@ -126,11 +126,12 @@ odometry:
     graph:
       gyro_noise: 0.005
       accel_noise: 7.0e-05
-      noise_scale: 10.0
+      noise_scale: 6.0
       gyro_bias_walk: 3.0
       accel_bias_walk: 5.0e-05
       gyro_bias_prior: 0.02
       accel_bias_prior: 0.01
+      tilt_prior: 3.0
       wheel_scale_prior: 0.01
       wheel_speed_noise: 0.002
       wheel_noise_floor: 0.03
@@ -139,6 +140,7 @@ odometry:
       rear_slip_gradient: 3.0
       vertical_noise: 0.02
       pitch_gradient: 1.5
+      roll_gradient: 4.0
       pitch_frequency: 1.3
       pitch_damping: 0.3
       slip_stiffness: 15.0
