@@ -86,7 +86,7 @@ def load_config(path: Path | None, overrides: dict | None = None) -> RunConfig:
 
 def layered(under: dict, over: dict) -> dict:
     """``over`` on top of ``under``, nested sections merged key by key: ``--odometry loam``
-    (``odometry.loam.imu``) on top of a file's ``odometry.loam.degenerate_floor`` keeps the floor."""
+    (``odometry.loam.imu``) on top of a file's ``odometry.loam.graph`` keeps the graph's settings."""
     out = dict(under)
     for key, value in over.items():
         out[key] = layered(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value

@@ -60,8 +60,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--filter", action="store_true", default=None, help='drop vehicle points ("+F")')
     parser.add_argument("--lidar-range", type=float, default=None, metavar="M", help="default: 45 m")
     parser.add_argument("--odometry", choices=list(ESTIMATORS), default=None,
-                        help="loam: the LOAM-style estimator with the car's IMU (default); loam-lidar: the paper's "
-                             "LIDAR-only LOAM; loam-gyro: with the gyro only; kiss: KISS-ICP, for comparison; "
+                        help="loam: the LOAM-style estimator fused with the car's IMU and wheel speeds (default); "
+                             "loam-lidar: the paper's LIDAR-only LOAM; kiss: KISS-ICP, for comparison; "
                              "oracle: the true pose (no drift: the planner's own closed-loop behaviour)")
     parser.add_argument("--judge", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
                         help="estimators that register the same sweeps beside the driving one and never steer "

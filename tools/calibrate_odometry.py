@@ -180,10 +180,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (one SUMO each)")
-    parser.add_argument("--backends", nargs="+", default=["loam", "loam-filter", "loam-lidar", "loam-gyro", "kiss"],
+    parser.add_argument("--backends", nargs="+", default=["loam", "loam-lidar", "kiss"],
                         choices=list(ESTIMATORS), help="loam: one factor graph of the LIDAR, the IMU and the wheel "
-                        "speeds (odometry/fusion.py); loam-filter: the hand-written IMU filter (odometry/inertial.py); "
-                        "loam-lidar: the paper's LIDAR-only; loam-gyro: the gyro only; kiss: KISS-ICP")
+                        "speeds (odometry/fusion.py); loam-lidar: the paper's LIDAR-only; kiss: KISS-ICP")
     parser.add_argument("--variant", action="append", default=[], metavar="NAME:KEY=VALUE,...",
                         help="a variant of the paper's LIDAR-only loam registering the same sweeps, "
                         "e.g. last-sweep:motion_window=1")

@@ -47,7 +47,7 @@ def parse(argv=None) -> argparse.Namespace:
     parser.add_argument("--methods", nargs="+", default=list(sweep.METHODS), choices=list(sweep.METHODS))
     parser.add_argument("--odometry", nargs="+", default=["loam", "loam-lidar"], choices=list(ESTIMATORS),
                         help="the estimators, each on the same scenes and seeds: loam (with the car's IMU), "
-                        "loam-lidar (the paper's, LIDAR-only), loam-gyro, kiss (default: loam loam-lidar)")
+                        "loam-lidar (the paper's, LIDAR-only), kiss (default: loam loam-lidar)")
     parser.add_argument("--judges", nargs="+", choices=list(JUDGES), default=None, metavar="NAME",
                         help="estimators that register every run's sweeps beside the driving one and never steer "
                              "(odometry.judges): the summaries give the paired ratios as each judge measured the "

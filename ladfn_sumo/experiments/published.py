@@ -97,8 +97,6 @@ TARGETS: tuple[Target, ...] = (
            (Step("python tools/regime_map.py --jobs 2 --out {work}"),
             Step("python tools/turn_cost.py {work}/runs --group '_(none|beside|between)_'", "turn_cost.txt")),
            MAP + ("turn_cost.txt",), 55.0),
-    _map("regime_floor30", "the map, loam, with LOAM's degeneracy test at 30", " --estimators loam", 27.0,
-         settings="floor30.yaml"),
     _map("regime_grow", "the map with the edge clearance growing 0.0035 m a metre driven", "", 28.0, "regime",
          "grow.yaml"),
     _map("regime_lc3", "the map's traffic cells with SUMO's 3-s continuous lane changes", " --traffic beside between",
@@ -145,10 +143,9 @@ TARGETS: tuple[Target, ...] = (
            ("summary.md", "rows.json"), 30.0),
     Target("bench_lidar", "what a sweep costs per casting engine, scene 3 with its traffic (a machine's speed)",
            (Step("python tools/bench_lidar.py", "bench_lidar.txt"),), ("bench_lidar.txt",), 2.0),
-    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam (the fused graph), loam-filter (the "
-           "hand-written IMU filter it replaced) and loam-lidar side by side, each also judged by kiss and loam-lidar "
-           "(a machine's speed)",
-           (Step("python tools/bench_loop.py --estimators loam loam-filter loam-lidar --judges kiss loam-lidar",
+    Target("bench_loop", "the loop's cost per stage, scene 3, LADFN, loam (the fused graph) and loam-lidar side by "
+           "side, each also judged by kiss and loam-lidar (a machine's speed)",
+           (Step("python tools/bench_loop.py --estimators loam loam-lidar --judges kiss loam-lidar",
                  "bench_loop.txt"),),
            ("bench_loop.txt",), 3.0),
 )

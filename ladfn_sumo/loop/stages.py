@@ -130,8 +130,8 @@ class Estimator:
                      for name, judge in self.judges.items())
 
     def work(self) -> dict[str, int]:
-        """The estimator's counted work so far (loam: deskew rounds, pairings, retries,
-        degenerate sweeps; others: none)."""
+        """The estimator's counted work so far (loam: deskew rounds, pairings, retries; others:
+        none)."""
         return dict(getattr(self.odometry, "counts", {}))
 
     def _centroid(self, edges: np.ndarray, box, frame: RouteFrame) -> float:

@@ -67,7 +67,8 @@ class GraphSettings(BaseModel):
     # model (the scale-factor errors, 1 %, the sprung body's vibration between samples). The scale is the
     # calibration's: 10 before the lever arm's tangential term was taken out (``predict``), which then left the
     # straight stretches' motions inside their 95 % bound 99-100 % of the time (under-confident); 6 puts replays of
-    # (a) and (h) at 97 % and keeps the bend (k) at 93 (the sharp lane change (g) 90 -> 88)
+    # (a) and (h) at 97 %, the bend (k) at 93 and the sharp lane change (g) at 90 (chosen on those calibration
+    # stretches themselves; the published shares: docs/odometry.md)
     gyro_noise: float = Field(0.005, gt=0.0)  # [deg/s/sqrt(Hz)]
     accel_noise: float = Field(70e-6, gt=0.0)  # [g/sqrt(Hz)]
     noise_scale: float = Field(6.0, ge=1.0)  # the densities the graph takes: the datasheet's times this

@@ -21,10 +21,10 @@ Per sweep:
    with the nearest plane point of its layer's map, each edge feature with the nearest
    edge point (its line: two point-to-plane rows) — and Gauss-Newton steps on those
    pairs. Ground rows move only z, roll and pitch (``ground_vertical``).
-   With the car's IMU (``imu``, ``inertial.py``) the guess's and the deskew's rotation
-   come from the integrated gyro instead, and with ``full`` roll and pitch are also held
-   to gravity. With ``degenerate_floor`` (LOAM's degeneracy test; off by default), the
-   directions the rows hardly pin keep the prediction (``_held``, ``_predicted``).
+   With the car's IMU and wheel speeds (``imu: graph``, ``fusion.py``) the guess and the
+   deskew's rotation come from the factor graph's prediction, which is also the
+   registration's prior; the registration's normal equations join the graph as a factor,
+   so a direction no row pins keeps the prediction's word (no floor, no threshold).
 4. The deskewed features, placed with the new pose, join their maps where these have no
    point yet (``voxel_map.py``). A map point's plane normal or line direction is fitted
    when a feature is first paired with it and refitted once it is ``geometry_every``
@@ -48,7 +48,6 @@ from scipy.spatial.transform import Rotation
 from ladfn_sumo.geometry import invert, voxel_pick
 from ladfn_sumo.odometry import features
 from ladfn_sumo.odometry.fusion import Fusion, GraphSettings
-from ladfn_sumo.odometry.inertial import Inertial
 from ladfn_sumo.odometry.registration import (
     ALL,
     TILT_HELD,
@@ -98,20 +97,9 @@ class LoamSettings(BaseModel):
     deskew: Literal["rounds", "off"] = "rounds"
     deskew_rounds: int = Field(3, ge=1)  # at most (fewer when deskewing again moves no feature by ``repair``)
     # the car's IMU: "graph" (the default) the pose fused with the preintegrated IMU and the wheel speeds in one
-    # factor graph (odometry/fusion.py); "off" the paper's LIDAR-only LOAM; the hand-written filter
-    # (odometry/inertial.py) the graph replaced: "gyro" the guess's and the deskew's rotation from the gyro,
-    # "full" roll and pitch also held to gravity. Without IMU samples: off
-    imu: Literal["off", "gyro", "full", "graph"] = "graph"
+    # factor graph (odometry/fusion.py); "off" the paper's LIDAR-only LOAM. Without IMU samples: off
+    imu: Literal["off", "graph"] = "graph"
     graph: GraphSettings = GraphSettings()  # "graph"'s noise figures
-    bias_gain: float = Field(0.02, ge=0.0, le=1.0)  # a sweep's share of the LIDAR's word on the gyro's bias
-    tilt_window: float = Field(2.0, gt=0.5)  # [s] "full": specific force and velocity averaged over this
-    # LOAM's degeneracy test (Zhang, Kaess & Singh, ICRA 2016): a direction of the pose that the sweep's rows
-    # pin less than this many fully weighted rows square-on to it would (an eigenvalue of J^T W J, a rotation
-    # counted as the movement it gives a feature FEATURE_RANGE away) keeps the prediction: the guess's rotation
-    # (with an IMU, the gyro's) and, with "full", the position dead-reckoned with the accelerometer, as
-    # LIDAR-inertial odometries predict. 0: off, the default — every floor that holds the OSM sample's empty
-    # stretches (30 does, on three routes of four) moves published figures (docs/odometry.md)
-    degenerate_floor: float = Field(0.0, ge=0.0)
 
     @field_validator("imu", mode="before")
     @classmethod
@@ -130,16 +118,14 @@ class LoamOdometry:
         self.maps = {name: VoxelMap(s.map_voxel, s.geometry_radius, s.geometry_neighbours, name == "edges",
                                     shape[name], s.geometry_every, ground=name == "ground") for name in LAYERS}
         self.sweeps = 0
-        self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0, "degenerate": 0}  # over the run (bench_loop)
-        self.inertial = Inertial(s.imu, s.bias_gain, s.tilt_window) if s.imu in ("gyro", "full") else None
+        self.counts = {"deskew rounds": 0, "pairings": 0, "retries": 0}  # over the run (bench_loop)
         self.fusion = Fusion(s.graph) if s.imu == "graph" else None
         self._guess: np.ndarray | None = None  # this sweep's end pose as the graph predicts it (None: no graph)
         self.covariance: np.ndarray | None = None  # 6x6 of the last pose ("graph": rotation, translation, world axes)
         # [m^2] a row's residual variance times the graph's inflation, the last sweep's: the rows' units
         self._row_scale = s.graph.lidar_noise_floor**2 * s.graph.lidar_inflation
-        self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the gyro (None: LIDAR only)
+        self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the graph (None: LIDAR only)
         self._settled: dict | None = None  # the last pairs, when the registration's last step left them valid
-        self.velocity: np.ndarray | None = None  # [m/s] the sensor's at the last sweep's end (dead reckoning)
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
 
@@ -151,14 +137,10 @@ class LoamOdometry:
         ``rings`` (the beam of each point) lets the features follow each scan line; without
         it they are recovered from the elevation angles. ``found``: this sweep's features
         if the caller already extracted them. ``imu``: the inertial samples since the last
-        sweep (used with ``imu`` gyro, full or graph); ``wheels``: the wheel-speed reports
-        (graph)."""
+        sweep and ``wheels`` the wheel-speed reports (used with ``imu: graph``)."""
         s = self.settings
         self._gyro, self._guess = None, None
         fused = self.fusion is not None and imu is not None and len(imu.time)
-        if self.inertial is not None and imu is not None and len(imu.time):
-            self.inertial.add(imu)
-            self._gyro = self.inertial.rotation_vector()
         if fused and self.fusion.started:
             self._guess = self.fusion.predict(imu)
             self._gyro = twist(invert(self.pose) @ self._guess)[3:]
@@ -172,21 +154,16 @@ class LoamOdometry:
         }
         previous, begin = self.pose, self.pose
         if self.sweeps > 0 and sum(len(layer) for layer in self.maps.values()) >= 10:
-            begin, self.pose, pinned = self._align(clouds, previous)
+            begin, self.pose = self._align(clouds, previous)
             if self._guess is not None:
                 self.pose = self.fusion.update(self.pose, *self._information(clouds, begin, self.pose), wheels)
                 self.covariance = self.fusion.covariance()
-            elif self._gyro is not None:
-                self.inertial.registered(float(imu.time[-1]), previous, self.pose)
             self.motions = (self.motions + [twist(invert(previous) @ self.pose)])[-s.motion_window:]
-            self._track_velocity(previous, pinned)
         elif self._guess is not None:  # nothing to register against: the graph's word alone
             self.pose = self.fusion.update(None, None, None, wheels)
             self.covariance = self.fusion.covariance()
-        elif self.sweeps == 0:
-            if fused:
-                self.fusion.start(imu, wheels)
-            self._track_velocity(previous, True)
+        elif self.sweeps == 0 and fused:
+            self.fusion.start(imu, wheels)
         motion = self._deskew(twist(invert(begin) @ self.pose)) if s.deskew != "off" else np.zeros(6)
         for name, layer in self.maps.items():
             layer.add(clouds[name].placed(motion, self.pose))
@@ -194,83 +171,34 @@ class LoamOdometry:
         self.sweeps += 1
         return self.pose.copy()
 
-    def _align(self, clouds: dict[str, "Cloud"], previous: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+    def _align(self, clouds: dict[str, "Cloud"], previous: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The registration of step 3: the sweep's first and last poses, from the last
-        sweep's end and the constant-velocity guess. While the map is young, and again
-        when fewer than ``retry_inliers`` of the rows end within the kernel (a manoeuvre
-        the guess did not foresee), the kernel starts wide and halves down to ``kernel``.
-        Also whether the rows pinned the translation (``degenerate_floor``)."""
+        sweep's end and the guess (the graph's prediction; without it, constant velocity).
+        While the map is young, and again when fewer than ``retry_inliers`` of the rows end
+        within the kernel (a manoeuvre the guess did not foresee), the kernel starts wide and
+        halves down to ``kernel``."""
         s = self.settings
         motion = np.mean(self.motions, axis=0) if self.motions else np.zeros(6)
-        guess = previous @ untwist(self._deskew(motion))  # constant velocity; the gyro's rotation when there is one
+        guess = previous @ untwist(motion)  # constant velocity
         if self._guess is not None:
             guess = self._guess  # the graph's prediction: the last state moved by the preintegrated IMU
-        elif self._tilt_held():
-            guess = self.inertial.with_tilt(guess)  # roll and pitch: the IMU's attitude
         # the graph's prediction as the registration's prior (its information over the motion since the last
         # state); none without the graph
         prior = self._prior() if self._guess is not None and s.graph.prior else np.zeros((6, 6))
         wide = [s.kernel_start / 2**i for i in range(8) if s.kernel_start / 2**i > s.kernel] + [s.kernel]
-        begin, end, inliers, degenerate = self._align_from(clouds, previous, guess, prior,
-                                                           wide if self.sweeps < 3 else [s.kernel])
+        begin, end, inliers = self._align_from(clouds, previous, guess, prior, wide if self.sweeps < 3 else [s.kernel])
         if inliers < s.retry_inliers and self.sweeps >= 3:
             self.counts["retries"] += 1
-            begin, end, _, degenerate = self._align_from(clouds, previous, guess, prior, wide)
-        if degenerate.any():
-            self.counts["degenerate"] += 1
-            end = self._held(end, guess[:3, :3], self._predicted(previous, guess), degenerate)
-        return begin, end, not degenerate[3:, 3:].any()
-
-    def _predicted(self, previous: np.ndarray, guess: np.ndarray) -> np.ndarray:
-        """The sweep's end position as the IMU predicts it (``full``, its velocity known):
-        the last end moved by the velocity there and this sweep's acceleration; else the
-        constant-velocity guess's."""
-        if self.velocity is None or not self._tilt_held() or self.inertial.duration <= 0.0:
-            return guess[:3, 3]
-        duration = self.inertial.duration
-        return previous[:3, 3] + self.velocity * duration + 0.5 * self.inertial.acceleration(previous) * duration**2
-
-    @staticmethod
-    def _held(end: np.ndarray, rotation: np.ndarray, position: np.ndarray, degenerate: np.ndarray) -> np.ndarray:
-        """``end`` moved, along the directions the rows did not pin (``degenerate``, a
-        projector on (rotation, translation) about the sensor), to ``rotation`` (the
-        guess's: the gyro's) and ``position`` (the prediction)."""
-        turn = Rotation.from_matrix(rotation @ end[:3, :3].T).as_rotvec()
-        change = degenerate @ np.r_[turn, position - end[:3, 3]]
-        out = end.copy()
-        out[:3, :3] = Rotation.from_rotvec(change[:3]).as_matrix() @ end[:3, :3]
-        out[:3, 3] = end[:3, 3] + change[3:]
-        return out
-
-    def _track_velocity(self, previous: np.ndarray, pinned: bool) -> None:
-        """The sensor's velocity at this sweep's end (odometry frame), for the prediction in
-        directions no row pins (``degenerate_floor`` > 0, ``full``): from rest, the first
-        sweep's acceleration; then, where the registration pinned the translation, the mean
-        velocity of the last sweeps (as the guess takes it) brought to the end with this
-        sweep's acceleration, and where it did not (``pinned`` false), the last velocity and
-        the acceleration."""
-        if self.settings.degenerate_floor <= 0.0 or not self._tilt_held():
-            return
-        duration = self.inertial.duration
-        acceleration = self.inertial.acceleration(previous) if duration > 0.0 else np.zeros(3)
-        if self.velocity is None:
-            self.velocity = acceleration * duration  # the car stood still before this sweep (the pre-roll)
-        elif not pinned:
-            self.velocity = self.velocity + acceleration * duration
-        elif duration > 0.0:
-            mean = np.mean([m[:3] for m in self.motions], axis=0) / duration
-            self.velocity = self.pose[:3, :3] @ mean + acceleration * duration * len(self.motions) / 2
-        else:
-            self.velocity = np.zeros(3)
+            begin, end, _ = self._align_from(clouds, previous, guess, prior, wide)
+        return begin, end
 
     def _align_from(self, clouds, previous, guess, prior, kernels):
         """Align from ``guess`` with each kernel in turn, ``prior`` the information of a prior
         at the guess (``solve_pairs_with_prior``); the fraction of rows within the last kernel
         at the last pairing comes with the poses."""
         s = self.settings
-        begin, end, inliers, degenerate = previous, guess, 1.0, np.zeros((6, 6))
+        begin, end, inliers = previous, guess, 1.0
         group = self._groups()
-        floor = s.degenerate_floor if self._guess is None else 0.0  # the graph weighs each direction instead
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
             motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's
@@ -286,15 +214,14 @@ class LoamOdometry:
                                                                  group, ids if attempt == 0 else None)
                     inliers = (float(np.mean(np.abs(np.einsum("ij,ij->i", normal, src - foot)) < kernel))
                                if len(src) else 0.0)
-                    new_begin, new_end, degenerate = solve_pairs_with_prior(
-                        src, foot, normal, groups, begin, end, kernel, s.steps, s.converged, floor, FEATURE_RANGE,
-                        prior, guess)
+                    new_begin, new_end = solve_pairs_with_prior(src, foot, normal, groups, begin, end, kernel, s.steps,
+                                                                s.converged, prior, guess)
                     change = invert(end) @ new_end
                     begin, end = new_begin, new_end
                     self._settled = ids if _moves(twist(change)) < s.repair else None
                     if self._settled is not None:
                         break  # the pose barely moved: the pairs would not change
-        return begin, end, inliers, degenerate
+        return begin, end, inliers
 
     @property
     def graph_seconds(self) -> float | None:
@@ -308,11 +235,11 @@ class LoamOdometry:
 
     def _groups(self) -> dict[str, int]:
         """The degrees of freedom each layer's rows move (LeGO-LOAM's ground: z, roll, pitch);
-        where the IMU holds roll and pitch (``full``; ``graph`` without ``lidar_tilt``), yaw and
+        where the graph's IMU holds roll and pitch (``graph.lidar_tilt`` off), yaw and
         translation (the ground: z)."""
         s = self.settings
         group = {name: VERTICAL if name == "ground" and s.ground_vertical else ALL for name in LAYERS}
-        if self._tilt_held() or (self._guess is not None and not s.graph.lidar_tilt):
+        if self._guess is not None and not s.graph.lidar_tilt:
             group = {name: TILT_HELD[g] for name, g in group.items()}
         return group
 
@@ -356,11 +283,8 @@ class LoamOdometry:
         self._row_scale = pooled * s.graph.lidar_inflation  # the registration weighs every row alike: its prior's units
         return matrix / s.graph.lidar_inflation, gradient / s.graph.lidar_inflation
 
-    def _tilt_held(self) -> bool:
-        return self._gyro is not None and self.inertial is not None and self.inertial.holds_tilt
-
     def _deskew(self, motion: np.ndarray) -> np.ndarray:
-        """The sweep's motion (a twist) with its rotation from the gyro when there is one."""
+        """The sweep's motion (a twist) with its rotation from the graph's prediction when there is one."""
         return motion if self._gyro is None else np.r_[motion[:3], self._gyro]
 
     def _pairs(self, clouds, motion, pose, reach, group, ids=None):

@@ -7,14 +7,10 @@ from __future__ import annotations
 import copy
 
 # "loam" is the default: the registration, the car's IMU and its wheel speeds in one factor graph;
-# "loam-lidar" the paper's LIDAR-only LOAM; "loam-filter" the registration with the hand-written
-# attitude/gravity filter (odometry/inertial.py: the gyro, gravity and the accelerometer's dead reckoning)
-# that the graph replaced; "loam-gyro" takes the gyro only.
+# "loam-lidar" the paper's LIDAR-only LOAM.
 ESTIMATORS = {
     "loam": {"backend": "loam", "loam": {"imu": "graph"}},
     "loam-lidar": {"backend": "loam", "loam": {"imu": "off"}},
-    "loam-filter": {"backend": "loam", "loam": {"imu": "full"}},
-    "loam-gyro": {"backend": "loam", "loam": {"imu": "gyro"}},
     "kiss": {"backend": "kiss"},
     "oracle": {"backend": "oracle"},  # the true pose: what the planner and the car do, drift aside
 }

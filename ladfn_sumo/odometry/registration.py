@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 # Which of (rx, ry, rz, tx, ty, tz) a row may move: LeGO-LOAM's split of the ground; with the
-# IMU holding roll and pitch (loam.imu: full), the same without them.
+# graph holding roll and pitch (loam.graph.lidar_tilt off), the same without them.
 ALL, VERTICAL = 0, 1  # all six; roll, pitch and z
 TILT_HELD = {ALL: 2, VERTICAL: 3}  # yaw and translation; z
 _MASKS = np.array([[1, 1, 1, 1, 1, 1], [1, 1, 0, 0, 0, 1], [0, 0, 1, 1, 1, 1], [0, 0, 0, 0, 0, 1]], dtype=np.float64)
@@ -105,28 +105,18 @@ def _weight(r, k):
 
 
 @njit(cache=True)
-def _step(src, foot, normal, group, centre, k, floor, lever, prior, offset):
+def _step(src, foot, normal, group, centre, k, prior, offset):
     """One robust Gauss-Newton step of the deskewed sweep as a rigid cloud, zeros when
     singular: the rotation and translation (about ``centre``) of its pose. A degree of
     freedom that no row may move stays put.
-
-    Also returns the projector onto the step's degenerate directions (LOAM's degeneracy
-    test, Zhang, Kaess & Singh, ICRA 2016): the eigenvectors of the normal matrix, over
-    the degrees of freedom the rows move, whose eigenvalue is below ``floor`` (a rotation
-    counted at ``lever``: ``_degenerate``), along which the step is taken out so the pose
-    keeps its guess there; and each translation no row moves. ``floor`` 0: no test (zeros).
 
     ``prior``: the information of a prior on the pose (6x6, as the rows' coordinates; zeros:
     none) and ``offset`` the pose's difference from it, added to the normal equations; a
     degree of freedom that neither the rows nor the prior move stays put."""
     hee, ge, _, _, rows = _normal_equations(src, foot, normal, group, centre, k)
-    degenerate = np.zeros((6, 6))
     step = np.zeros(6)
     if rows < 10:
-        if floor > 0.0:
-            for a in range(3, 6):
-                degenerate[a, a] = 1.0
-        return step, degenerate
+        return step
     moved = np.zeros(6, dtype=np.bool_)
     for a in range(6):
         for c in range(a):
@@ -142,39 +132,7 @@ def _step(src, foot, normal, group, centre, k, floor, lever, prior, offset):
             hee[a, a] = 1.0
     if np.linalg.matrix_rank(hee) == 6:
         step[:] = -np.linalg.solve(hee, ge)
-    if floor > 0.0:
-        degenerate = _degenerate(hee, moved, floor, lever)
-        if degenerate.any():
-            step -= degenerate @ step
-        for a in range(3, 6):
-            if not moved[a]:
-                degenerate[a, a] = 1.0
-    return step, degenerate
-
-
-@njit(cache=True)
-def _degenerate(h, moved, floor, lever):
-    """The projector onto the eigenvectors of ``h`` over the ``moved`` degrees of freedom
-    with an eigenvalue below ``floor`` (zeros: none). A rotation counts as the movement it
-    gives a point ``lever`` metres away, so that an eigenvalue is, in every direction, about
-    how many fully weighted rows square-on to it pin it."""
-    index = np.flatnonzero(moved)
-    scale = np.ones(len(index))
-    for i in range(len(index)):
-        if index[i] < 3:
-            scale[i] = 1.0 / lever
-    sub = np.empty((len(index), len(index)))
-    for i in range(len(index)):
-        for j in range(len(index)):
-            sub[i, j] = h[index[i], index[j]] * scale[i] * scale[j]
-    values, vectors = np.linalg.eigh(sub)
-    out = np.zeros((6, 6))  # S E E^T S^-1: the step in the scaled coordinates, projected, scaled back
-    for e in range(len(index)):
-        if values[e] < floor:
-            for i in range(len(index)):
-                for j in range(len(index)):
-                    out[index[i], index[j]] += scale[i] * vectors[i, e] * vectors[j, e] / scale[j]
-    return out
+    return step
 
 
 @njit(cache=True)
@@ -245,26 +203,23 @@ def _about(rot, shift, centre, pose):
 
 
 @njit(cache=True)
-def solve_pairs(src, foot, normal, group, begin, end, k, steps, converged, floor=0.0, lever=20.0):
+def solve_pairs(src, foot, normal, group, begin, end, k, steps, converged):
     """Gauss-Newton on fixed pairs for the sweep's last pose ``end`` (4x4), with which the
     deskewed features in ``src`` were placed: up to ``steps`` robust steps, until one is
     below ``converged`` [m, rad]. The sweep's first pose ``begin`` is held; it is
     re-expressed about the centre with each step, as the poses were when the estimator's
-    figures were published (to the last bit). Returns both poses and the last step's
-    degenerate projector (``_step``: ``floor`` and ``lever``)."""
-    return solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, floor, lever,
-                                  np.zeros((6, 6)), end)
+    figures were published (to the last bit). Returns both poses."""
+    return solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, np.zeros((6, 6)), end)
 
 
 @njit(cache=True)
-def solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, floor, lever, prior, mean):
+def solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, converged, prior, mean):
     """``solve_pairs`` with a prior on the end pose: ``mean`` (4x4) with information ``prior``
     (6x6 over rotation about the sensor and translation, world axes) — the maximum a
     posteriori registration of an iterated filter (FAST-LIO: Xu & Zhang, RA-L 2021), where
     a direction no row pins keeps the prediction's word instead of running off."""
     points = src.copy()
     centre = end[:3, 3].copy()
-    degenerate = np.zeros((6, 6))
     held, still = np.eye(3), np.zeros(3)
     offset = np.zeros(6)
     for _ in range(steps):
@@ -272,11 +227,11 @@ def solve_pairs_with_prior(src, foot, normal, group, begin, end, k, steps, conve
         offset[0], offset[1], offset[2] = 0.5 * (turn[2, 1] - turn[1, 2]), 0.5 * (turn[0, 2] - turn[2, 0]), \
             0.5 * (turn[1, 0] - turn[0, 1])
         offset[3], offset[4], offset[5] = end[0, 3] - mean[0, 3], end[1, 3] - mean[1, 3], end[2, 3] - mean[2, 3]
-        d, degenerate = _step(points, foot, normal, group, centre, k, floor, lever, prior, offset)
+        d = _step(points, foot, normal, group, centre, k, prior, offset)
         for i in range(len(points)):
             _move(points[i], centre, d[0], d[1], d[2], d[3], d[4], d[5])
         begin = _about(held, still, centre, begin)
         end = _about(rotation(d[0:3]), d[3:6], centre, end)
         if np.abs(d).max() < converged:
             break
-    return begin, end, degenerate
+    return begin, end

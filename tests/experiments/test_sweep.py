@@ -208,18 +208,18 @@ def test_paired_ratios_and_their_bootstrap_interval():
 
 def test_a_sweeps_settings_lie_under_each_runs_own(tmp_path):
     """``--config``: the file's settings reach every run, nested sections merged with the job's
-    estimator (the file's loam floor kept beside the job's IMU), the job's method, seed and
+    estimator (the file's loam motion window kept beside the job's IMU), the job's method, seed and
     range on top of the file's."""
     (tmp_path / "variant.yaml").write_text("# a variant\nplanner: {start_hold: 0.0}\nrun: {method: stanley, seed: 9}\n"
-                                           "odometry: {loam: {degenerate_floor: 30, imu: off}}\n")
+                                           "odometry: {loam: {motion_window: 5, imu: off}}\n")
     settings = sweep.read_settings(tmp_path / "variant.yaml")
     job = sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam", settings=settings)
     config = sweep.job_config(job)
-    assert config.planner.start_hold == 0.0 and config.odometry.loam.degenerate_floor == 30
+    assert config.planner.start_hold == 0.0 and config.odometry.loam.motion_window == 5
     assert config.odometry.loam.imu == "graph" and config.run.method == "ladfn" and config.run.filter
     assert config.run.seed == 2 and config.lidar.range == 50.0
     default = sweep.job_config(sweep.Job("x.sumocfg", "x", "LADFN + F", 50.0, 2, "loam"))
-    assert default.planner.start_hold == 4.0 and default.odometry.loam.degenerate_floor == 0
+    assert default.planner.start_hold == 4.0 and default.odometry.loam.motion_window == 3
     assert sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam", settings=settings).folder == \
         sweep.Job("x.sumocfg", "x", "LADFN", 45.0, 0, "loam").folder  # the folder keeps the settings, not the name
     (tmp_path / "bad.yaml").write_text("planner: {start_hold: -1}\n")

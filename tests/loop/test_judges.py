@@ -37,7 +37,7 @@ def test_judges_leave_the_drive_as_it_is_and_the_drivers_own_estimator_as_judge_
     plain, judged = tmp_path / "plain", tmp_path / "judged"
     run_main([str(scene), "--out", str(plain), "--quiet", "--filter"])
     run_main([str(scene), "--out", str(judged), "--quiet", "--filter", "--judge", "loam-lidar", "loam", "kiss",
-              "loam-filter", "--record", str(tmp_path / "rec")])
+              "--record", str(tmp_path / "rec")])
     for name in ("gt.tum", "est.tum", "map.ply"):
         assert (plain / name).read_bytes() == (judged / name).read_bytes(), name
     assert (judged / "est_loam.tum").read_bytes() == (judged / "est.tum").read_bytes()  # the driver's, once
@@ -47,11 +47,11 @@ def test_judges_leave_the_drive_as_it_is_and_the_drivers_own_estimator_as_judge_
     np.testing.assert_allclose(judged_times, times, atol=1e-9)
     np.testing.assert_allclose(judged_poses, poses, atol=1e-6)
     # the driver's fused graph too, its IMU samples and wheel speeds read back from the recording's files,
-    # and the hand-written filter's as its judge
+    # and the LIDAR-only loam as its judge
     _, fused = replay(tmp_path / "rec", "loam", drop_vehicles=True)[:2]
     np.testing.assert_allclose(read_tum(judged / "est.tum")[1], fused, atol=1e-6)
-    _, filtered = replay(tmp_path / "rec", "loam-filter", drop_vehicles=True)[:2]
-    np.testing.assert_allclose(read_tum(judged / "est_loam-filter.tum")[1], filtered, atol=1e-6)
+    _, lidar_only = replay(tmp_path / "rec", "loam-lidar", drop_vehicles=True)[:2]
+    np.testing.assert_allclose(read_tum(judged / "est_loam-lidar.tum")[1], lidar_only, atol=1e-6)
     with open(plain / "trace.csv") as a, open(judged / "trace.csv") as b:
         before, after = list(csv.DictReader(a)), list(csv.DictReader(b))
     assert [{k: row[k] for k in before[0]} for row in after] == before  # the drive's columns unchanged

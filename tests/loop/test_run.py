@@ -249,13 +249,13 @@ def test_yaml_config_with_a_misspelled_key_is_refused(short_scene, tmp_path):
 
 
 def test_a_flag_on_top_of_a_config_file_keeps_the_files_other_keys_of_that_section(tmp_path):
-    """--odometry sets odometry.loam.imu; a file's odometry.loam.degenerate_floor stays beside it."""
+    """--odometry sets odometry.loam.imu; a file's odometry.loam.motion_window stays beside it."""
     from ladfn_sumo.config import load_config
     from ladfn_sumo.odometry.base import estimator_settings
 
-    (tmp_path / "f.yaml").write_text("odometry: {loam: {degenerate_floor: 30, imu: off}}\nlidar: {range: 50}\n")
+    (tmp_path / "f.yaml").write_text("odometry: {loam: {motion_window: 5, imu: off}}\nlidar: {range: 50}\n")
     config = load_config(tmp_path / "f.yaml", {"odometry": estimator_settings("loam"), "lidar": {"noise_std": 0.0}})
-    assert config.odometry.loam.degenerate_floor == 30 and config.odometry.loam.imu == "graph"
+    assert config.odometry.loam.motion_window == 5 and config.odometry.loam.imu == "graph"
     assert config.lidar.range == 50 and config.lidar.noise_std == 0.0
 
 

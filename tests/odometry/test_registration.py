@@ -188,46 +188,7 @@ def _turning_drive(imu_mode: str, seed: int = 0, launch: bool = False) -> tuple[
     return angle(truth), angle(estimate)
 
 
-def test_with_the_gyro_a_sharp_turns_onset_costs_no_heading():
-    """LIDAR-only, the constant-velocity guess lags the onset; with the gyro the yaw follows
-    the true one to a few hundredths of a degree (the IMU's noise over a sweep is 0.002 deg)."""
-    truth, lidar_only = _turning_drive("off")
-    _, gyro = _turning_drive("gyro")
-    _, full = _turning_drive("full")
-    error = {name: np.degrees(np.abs(est - truth)).max() for name, est in
-             (("off", lidar_only), ("gyro", gyro), ("full", full))}
-    assert error["gyro"] < 0.05 and error["full"] < 0.05, error
-    assert error["gyro"] < error["off"], error
-
-
-def _corridor_rows(shift: np.ndarray):
-    """Point-to-plane rows of a corridor — two walls along x (normal y) and the ground
-    (normal z), hundreds of rows each — and one row facing x: the features lie ``shift``
-    off their planes."""
-    rng = np.random.default_rng(5)
-    walls = np.c_[rng.uniform(-20, 20, 400), np.repeat([5.0, -5.0], 200), rng.uniform(0, 5, 400)]
-    ground = np.c_[rng.uniform(-20, 20, 300), rng.uniform(-5, 5, 300), np.zeros(300)]
-    foot = np.r_[walls, ground, [[10.0, 0.0, 1.0]]]
-    normal = np.r_[np.tile([0.0, 1.0, 0.0], (400, 1)), np.tile([0.0, 0.0, 1.0], (300, 1)), [[1.0, 0.0, 0.0]]]
-    return foot + shift, foot, normal, np.zeros(len(foot), dtype=np.int64)
-
-
-def test_a_direction_that_fewer_rows_pin_than_the_floor_keeps_its_guess():
-    from ladfn_sumo.odometry.registration import solve_pairs
-
-    shift = np.array([0.2, 0.1, 0.05])
-    src, foot, normal, group = _corridor_rows(shift)
-    args = (src, foot, normal, group, np.eye(4), np.eye(4), 1.0, 20, 1e-10)
-    _, free, none = solve_pairs(*args)  # no floor: the one row facing x is enough to move x
-    np.testing.assert_allclose(free[:3, 3], -shift, atol=1e-6)
-    assert not none.any()
-    _, kept, degenerate = solve_pairs(*args, 2.0, 20.0)  # x pinned by one row's worth: below a floor of 2
-    assert abs(kept[0, 3]) < 1e-3  # x stays at the guess ...
-    np.testing.assert_allclose(kept[1:3, 3], -shift[1:], atol=1e-3)  # ... the rest is solved as before
-    assert degenerate[3, 3] == pytest.approx(1.0, abs=0.01) and np.trace(degenerate) == pytest.approx(1.0)
-
-
-def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool = False) -> tuple[float, float]:
+def _accelerating_in_an_open_field(imu: str = "graph", wheels: bool = False) -> tuple[float, float]:
     """Ground and nothing else — the OSM sample's empty stretches — at rest for half a second,
     then 2 m/s^2 straight ahead for 1.5 s, the IMU reading it exactly (and, with ``wheels``,
     the rear wheels' ABS sensors at 50 Hz, their speed 1 % high): the true and the estimated
@@ -239,7 +200,7 @@ def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool
     builder = SceneBuilder()
     builder.add(trimesh.creation.box(extents=(200.0, 200.0, 0.2), transform=_at(0, 0, -0.1)), Label.GROUND)
     lidar = Lidar(LidarConfig(), World(builder.scene(Layout(Polygon(), Polygon()))), np.random.default_rng(0))
-    odometry = LoamOdometry(LoamSettings(imu=imu, degenerate_floor=floor), lidar.config)
+    odometry = LoamOdometry(LoamSettings(imu=imu), lidar.config)
     dt, accel_x, pose, start = 0.1, 2.0, planar_pose(0.0, 0.0, 0.0, z=1.8), 0.5
     estimate = np.eye(4)
     sensor = WheelSpeedSensor(WheelConfig(), np.random.default_rng(0), (-1.35, 0.0, -1.8))
@@ -259,30 +220,27 @@ def _accelerating_in_an_open_field(floor: float, imu: str = "full", wheels: bool
     return float(pose[0, 3]), float(estimate[0, 3])
 
 
-def test_where_no_row_pins_the_translation_the_accelerometer_carries_it():
-    """Only the ground in range: no row moves x. Without the degeneracy test the estimate
-    stands still while the car drives 2.25 m; with it, the IMU's dead reckoning follows the
-    truth to centimetres."""
-    truth, stood = _accelerating_in_an_open_field(0.0)
-    _, carried = _accelerating_in_an_open_field(10.0)
+def test_the_graph_weighs_each_direction_by_its_rows_no_floor_needed():
+    """Only the ground in range: the rows pin z, roll and pitch only. LIDAR-only the estimate
+    stands still while the car drives 2.25 m; the fused graph (``imu: graph``), with no
+    degeneracy floor or threshold, lets the preintegrated IMU carry x — with the wheels, to
+    their 1 % scale error."""
+    truth, stood = _accelerating_in_an_open_field("off")
     assert truth == pytest.approx(2.25)
     assert abs(stood) < 0.05
-    assert carried == pytest.approx(truth, abs=0.05)
-
-
-def test_the_graph_weighs_each_direction_by_its_rows_no_floor_needed():
-    """The fused graph (``imu: graph``) in the open field with no degeneracy floor: the rows
-    pin z, roll and pitch only, and the preintegrated IMU carries x — with the wheels, to
-    their 1 % scale error."""
-    truth, fused = _accelerating_in_an_open_field(0.0, "graph")
+    _, fused = _accelerating_in_an_open_field()
     assert fused == pytest.approx(truth, abs=0.05)
-    _, rolled = _accelerating_in_an_open_field(0.0, "graph", wheels=True)
+    _, rolled = _accelerating_in_an_open_field(wheels=True)
     assert rolled == pytest.approx(truth, rel=0.02)
 
 
 def test_with_the_graph_a_sharp_turns_onset_costs_no_heading():
-    truth, fused = _turning_drive("graph", launch=True)
-    assert np.degrees(np.abs(fused - truth)).max() < 0.05
+    """LIDAR-only, the constant-velocity guess lags the onset; with the graph the yaw follows
+    the true one to a few hundredths of a degree (the IMU's noise over a sweep is 0.002 deg)."""
+    truth, lidar_only = _turning_drive("off", launch=True)
+    _, fused = _turning_drive("graph", launch=True)
+    error = {name: np.degrees(np.abs(est - truth)).max() for name, est in (("off", lidar_only), ("graph", fused))}
+    assert error["graph"] < 0.05 and error["graph"] < error["off"], error
 
 
 def test_the_wheel_factors_jacobians_are_its_errors_derivatives():
@@ -508,6 +466,18 @@ def test_a_start_ramps_accelerometer_scale_error_does_not_become_a_pitch_that_th
     assert abs(pose[2, 3]) < 0.0005 * distance
 
 
+def _corridor_rows(shift: np.ndarray):
+    """Point-to-plane rows of a corridor — two walls along x (normal y) and the ground
+    (normal z), hundreds of rows each — and one row facing x: the features lie ``shift``
+    off their planes."""
+    rng = np.random.default_rng(5)
+    walls = np.c_[rng.uniform(-20, 20, 400), np.repeat([5.0, -5.0], 200), rng.uniform(0, 5, 400)]
+    ground = np.c_[rng.uniform(-20, 20, 300), rng.uniform(-5, 5, 300), np.zeros(300)]
+    foot = np.r_[walls, ground, [[10.0, 0.0, 1.0]]]
+    normal = np.r_[np.tile([0.0, 1.0, 0.0], (400, 1)), np.tile([0.0, 0.0, 1.0], (300, 1)), [[1.0, 0.0, 0.0]]]
+    return foot + shift, foot, normal, np.zeros(len(foot), dtype=np.int64)
+
+
 def test_a_prior_holds_the_direction_no_row_pins_and_leaves_the_rest_to_the_rows():
     """The corridor without its one row facing x: nothing pins x. With a prior on the
     translation (its mean 0.3 m along x; 1e4 /m^2 along x, 1 /m^2 across — against hundreds
@@ -521,12 +491,12 @@ def test_a_prior_holds_the_direction_no_row_pins_and_leaves_the_rest_to_the_rows
     mean[:3, 3] = (0.3, 0.0, 0.0)
     prior = np.zeros((6, 6))
     prior[3:, 3:] = np.diag([1e4, 1.0, 1.0])
-    args = (src, foot, normal, group, np.eye(4), np.eye(4), 1.0, 20, 1e-10, 0.0, 20.0)
-    _, end, _ = solve_pairs_with_prior(*args, prior, mean)
+    args = (src, foot, normal, group, np.eye(4), np.eye(4), 1.0, 20, 1e-10)
+    _, end = solve_pairs_with_prior(*args, prior, mean)
     assert end[0, 3] == pytest.approx(0.3, abs=1e-6)
     np.testing.assert_allclose(end[1:3, 3], -shift[1:], atol=2e-3)
-    _, plain, _ = solve_pairs(*args)
-    _, zero, _ = solve_pairs_with_prior(*args, np.zeros((6, 6)), mean)
+    _, plain = solve_pairs(*args)
+    _, zero = solve_pairs_with_prior(*args, np.zeros((6, 6)), mean)
     assert np.array_equal(plain, zero)
     assert plain[0, 3] == 0.0  # without a prior x keeps its guess: nothing moves it
 

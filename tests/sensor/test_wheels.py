@@ -75,17 +75,17 @@ def test_the_same_seed_reads_the_same_and_a_bad_setting_is_refused():
 
 
 def test_the_wheel_speeds_change_nothing_the_car_does_but_through_the_graph_that_reads_them(tiny_scene, tmp_path):
-    """Their own random stream: with an estimator that does not read them (the hand-written
-    filter's loam) a run with them off is the same run; the default graph takes them."""
+    """Their own random stream: with an estimator that does not read them (the paper's
+    LIDAR-only loam) a run with them off is the same run; the default graph takes them."""
     from ladfn_sumo.run import main as run_main
 
     off = tmp_path / "off.yaml"
     off.write_text("wheels:\n  enabled: false\n")
-    for estimator in ("loam-filter", "loam"):
+    for estimator in ("loam-lidar", "loam"):
         run_main([str(tiny_scene), "--out", str(tmp_path / f"on_{estimator}"), "--quiet", "--odometry", estimator])
         run_main([str(tiny_scene), "--out", str(tmp_path / f"off_{estimator}"), "--quiet", "--odometry", estimator,
                   "--config", str(off)])
     assert (tmp_path / "on_loam" / "est.tum").read_bytes() != (tmp_path / "off_loam" / "est.tum").read_bytes()
-    on, off = tmp_path / "on_loam-filter", tmp_path / "off_loam-filter"
+    on, off = tmp_path / "on_loam-lidar", tmp_path / "off_loam-lidar"
     for name in ("gt.tum", "est.tum", "trace.csv"):
         assert (on / name).read_bytes() == (off / name).read_bytes(), name

@@ -1,3 +1,0 @@
-odometry:
-  loam:
-    degenerate_floor: 30
