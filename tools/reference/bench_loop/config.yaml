@@ -149,9 +149,6 @@ odometry:
       lidar_inflation: 30.0
       lidar_tilt: false
       prior: true
-    bias_gain: 0.02
-    tilt_window: 2.0
-    degenerate_floor: 0.0
   judges: []
 planner:
   model: null
