@@ -135,7 +135,7 @@ TARGETS: tuple[Target, ...] = (
                       f"{name}.md") for name, flags in KISS_PROBES),
            tuple(f"{name}.md" for name, _ in KISS_PROBES), 10.0),
     Target("junctions", "30 seeded routes through signalled junctions, 4 methods, oracle and loam",
-           (Step("python tools/junction_benchmark.py --jobs 2 --out {work}"),), ("results.csv", "summary.md"), 28.0),
+           (Step("python tools/junction_benchmark.py --jobs 2 --out {work}"),), ("results.csv", "summary.md"), 105.0),
     Target("planner_mdp", "the planners in their MDP: 1000 seeded states a variant",
            (Step("python tools/eval_planner.py", "summary.md"),), ("summary.md",), 6.0),
     Target("planner_loop", "the planners in the closed loop: 100 seeded traffic situations, oracle odometry",
