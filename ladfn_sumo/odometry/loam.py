@@ -124,7 +124,7 @@ class LoamOdometry:
         self.covariance: np.ndarray | None = None  # 6x6 of the last pose ("graph": rotation, translation, world axes)
         # [m^2] a row's residual variance times the graph's inflation, the last sweep's: the rows' units
         self._row_scale = s.graph.lidar_noise_floor**2 * s.graph.lidar_inflation
-        self._gyro: np.ndarray | None = None  # this sweep's rotation vector from the graph (None: LIDAR only)
+        self._turn: np.ndarray | None = None  # this sweep's rotation vector, the graph's prediction's (None: none)
         self._settled: dict | None = None  # the last pairs, when the registration's last step left them valid
         below = np.linspace(lidar.fov_down, lidar.fov_up, lidar.channels) < 0.0
         self.ground_rings = max(int(below.sum()) - 1, 0)  # pairs of beams below the horizon
@@ -139,11 +139,11 @@ class LoamOdometry:
         if the caller already extracted them. ``imu``: the inertial samples since the last
         sweep and ``wheels`` the wheel-speed reports (used with ``imu: graph``)."""
         s = self.settings
-        self._gyro, self._guess = None, None
+        self._turn, self._guess = None, None
         fused = self.fusion is not None and imu is not None and len(imu.time)
         if fused and self.fusion.started:
             self._guess = self.fusion.predict(imu)
-            self._gyro = twist(invert(self.pose) @ self._guess)[3:]
+            self._turn = twist(invert(self.pose) @ self._guess)[3:]
         rings = beam_index(points, self.lidar) if rings is None else rings
         found = features.extract(points, rings) if found is None else found
         ground = features.ground_mask(points, rings, self.lidar.columns, self.ground_rings)
@@ -164,7 +164,7 @@ class LoamOdometry:
             self.covariance = self.fusion.covariance()
         elif self.sweeps == 0 and fused:
             self.fusion.start(imu, wheels)
-        motion = self._deskew(twist(invert(begin) @ self.pose)) if s.deskew != "off" else np.zeros(6)
+        motion = self._motion(begin, self.pose)
         for name, layer in self.maps.items():
             layer.add(clouds[name].placed(motion, self.pose))
             layer.crop(self.pose[:3, 3], s.map_radius)
@@ -201,7 +201,7 @@ class LoamOdometry:
         group = self._groups()
         deskewed, ids = None, None
         for round_ in range(s.deskew_rounds if s.deskew == "rounds" else 1):
-            motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)  # this round's
+            motion = self._motion(begin, end)  # this round's
             if deskewed is not None and _moves(motion - deskewed) < s.repair:
                 break  # deskewing again would move no feature by more than ``repair``
             deskewed = motion
@@ -274,7 +274,7 @@ class LoamOdometry:
         the heading is lost too). With the graph's prior in the registration the
         gradient is what the prior held against the rows; without, about zero."""
         s = self.settings
-        motion = self._deskew(twist(invert(begin) @ end)) if s.deskew != "off" else np.zeros(6)
+        motion = self._motion(begin, end)
         layers, _ = self._layer_rows(clouds, motion, end, max(s.max_correspondence, s.kernel), self._groups(),
                                      self._settled)
         matrix, gradient, pooled = layered_information(layers, end[:3, 3].copy(), s.kernel, s.graph.lidar_noise_floor)
@@ -283,9 +283,13 @@ class LoamOdometry:
         self._row_scale = pooled * s.graph.lidar_inflation  # the registration weighs every row alike: its prior's units
         return matrix / s.graph.lidar_inflation, gradient / s.graph.lidar_inflation
 
-    def _deskew(self, motion: np.ndarray) -> np.ndarray:
-        """The sweep's motion (a twist) with its rotation from the graph's prediction when there is one."""
-        return motion if self._gyro is None else np.r_[motion[:3], self._gyro]
+    def _motion(self, begin: np.ndarray, end: np.ndarray) -> np.ndarray:
+        """The sweep's motion from ``begin`` to ``end`` (a twist) as the deskew takes it: its
+        rotation the graph's prediction's when there is one; zeros with ``deskew: off``."""
+        if self.settings.deskew == "off":
+            return np.zeros(6)
+        motion = twist(invert(begin) @ end)
+        return motion if self._turn is None else np.r_[motion[:3], self._turn]
 
     def _pairs(self, clouds, motion, pose, reach, group, ids=None):
         """Rows (point, foot, normal, group) of every feature paired with its layer's map,
